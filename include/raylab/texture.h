@@ -1,0 +1,144 @@
+/* Textures (4.4): a colormap indexed by a pattern or replaced by an image,
+ * surface coefficients for the shading model, turbulence, and texture
+ * transforms including the texture-only whirl and twist (4.6.4, 4.6.5). */
+#ifndef RAYLAB_TEXTURE_H
+#define RAYLAB_TEXTURE_H
+
+#include "raylab/affine.h"
+#include "raylab/color.h"
+#include "raylab/error.h"
+#include "raylab/image.h"
+#include "raylab/vec3.h"
+
+/* ---- texture transforms ---- */
+
+typedef enum warp_kind {
+    WARP_AFFINE, /* scale, move, rotate: kept as a map with its inverse */
+    WARP_WHIRL,  /* 4.6.4 */
+    WARP_TWIST   /* 4.6.5 */
+} warp_kind;
+
+typedef struct warp_step {
+    warp_kind kind;
+    xform map;              /* WARP_AFFINE */
+    double whirl_radius;    /* WARP_WHIRL: > 0 */
+    double whirl_intensity; /* WARP_WHIRL: turns at the centre; negative turns clockwise */
+    double twist_height;    /* WARP_TWIST: z-height of one full turn, non-zero */
+} warp_step;
+
+/* A sequence of texture transforms in the order written. Consecutive affine
+ * steps are merged into one as they are appended. */
+typedef struct warp {
+    warp_step *steps;
+    int count, capacity;
+} warp;
+
+void warp_init(warp *w);
+void warp_free(warp *w);
+int warp_copy(warp *dst, const warp *src); /* 0 on success */
+void warp_clear(warp *w);                  /* 4.6.6 none */
+int warp_append_affine(warp *w, const xform *step);
+int warp_append_whirl(warp *w, double radius, double intensity);
+int warp_append_twist(warp *w, double height);
+/* Takes a point from the space the texture lives in to the texture's own
+ * space: applies the inverse of every step, last step first. */
+vec3 warp_to_local(const warp *w, vec3 p);
+
+/* ---- colormaps (4.4.2) ---- */
+
+typedef struct colormap_entry {
+    double position; /* 0 .. 1, ascending */
+    rgb color;
+} colormap_entry;
+
+typedef struct colormap {
+    colormap_entry *entries;
+    int count;
+} colormap;
+
+/* Linear interpolation between the entries around index (clamped to 0..1). */
+rgb colormap_lookup(const colormap *map, double index);
+/* 4.4.2: `color c` makes the two-entry map c at 0, black at 1. */
+int colormap_set_single(colormap *map, rgb color);
+int colormap_copy(colormap *dst, const colormap *src);
+void colormap_free(colormap *map);
+
+/* ---- patterns (4.4.3) ---- */
+
+typedef enum pattern_kind {
+    PATTERN_NONE,
+    PATTERN_CHECKER,
+    PATTERN_CIRCLES,
+    PATTERN_RINGS,
+    PATTERN_SPOTS,
+    PATTERN_GRADIENT,
+    PATTERN_SQUARES,
+    PATTERN_MARBLE,
+    PATTERN_SOFTMARBLE,
+    PATTERN_BLURB,
+    PATTERN_MANDEL,
+    PATTERN_WOOD,
+    PATTERN_ANGULAR,
+    PATTERN_COUNT
+} pattern_kind;
+
+/* The colormap index, 0..1, of a pattern at a point in texture space. */
+double pattern_value(pattern_kind kind, vec3 p);
+const char *pattern_name(pattern_kind kind);
+/* Lower-case identifier to kind; returns 0 when known. */
+int pattern_from_name(const char *name, pattern_kind *kind);
+
+/* ---- noise and turbulence (4.4.12) ---- */
+
+/* Smooth deterministic solid noise in [-1, 1]. */
+double noise3(vec3 p);
+/* The point displaced by turbulence of the given intensity (0: unchanged). */
+vec3 turbulence_displace(vec3 p, double intensity);
+
+/* ---- image maps (4.4.11) ---- */
+
+typedef enum image_mapping {
+    MAPPING_PLANAR,
+    MAPPING_SPHERICAL,
+    MAPPING_CYLINDRICAL
+} image_mapping;
+
+typedef struct image_map {
+    const raster *image; /* shared: an image used by many textures is loaded once */
+    image_mapping mapping;
+    int tile;        /* 4.4.11.5, default on */
+    int interpolate; /* 4.4.11.6, default off */
+    warp warp;       /* the image section's own transforms */
+    srcloc loc;
+} image_map;
+
+/* The image colour at a point in the image's space. Returns 0 (and leaves
+ * *out alone) when the point falls outside the image under notile. */
+int image_map_lookup(const image_map *map, vec3 p, rgb *out);
+
+/* ---- textures ---- */
+
+typedef struct texture {
+    srcloc loc;
+    colormap map;
+    pattern_kind pattern;
+    rgb reflect, filter;
+    double diffuse, ambient, phong, phongsize, ior, turbulence;
+    warp warp;        /* transform: inside the texture */
+    image_map *image; /* NULL when the texture has no image section */
+} texture;
+
+/* The hard-coded defaults of 4.4: colour 1 0.3 0 (to black), pattern none,
+ * reflect and filter 0, diffuse 0.8, ambient 0.2, phong 0.3, phongsize 10,
+ * ior 1, turbulence 0, no transform, no image. Returns 0 on success. */
+int texture_init_default(texture *t);
+/* Deep copy (the image raster stays shared). */
+int texture_copy(texture *dst, const texture *src);
+void texture_free(texture *t);
+
+/* The surface colour at a point given in the frame the texture was declared
+ * in: applies the texture's transforms, turbulence, then the image or the
+ * pattern and colormap. */
+rgb texture_color_at(const texture *t, vec3 p);
+
+#endif

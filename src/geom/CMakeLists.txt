@@ -1,0 +1,14 @@
+target_sources(raylab_core PRIVATE
+  shape.c
+  sphere.c
+  ellipsoid.c
+  plane.c
+  box.c
+  triangle.c
+  trianglelist.c
+  disc.c
+  cylinder.c
+  cone.c
+  csg.c
+  bvh.c
+  world.c)

@@ -1,0 +1,4 @@
+/* Placeholder: implemented by its owner. */
+#include "geom/disc.h"
+
+typedef int placeholder_disc;

@@ -1,0 +1,4 @@
+/* Placeholder: implemented by its owner. */
+#include "geom/sphere.h"
+
+typedef int placeholder_sphere;

@@ -1,0 +1,4 @@
+/* Placeholder: implemented by its owner. */
+#include "geom/world.h"
+
+typedef int placeholder_world;

@@ -1,0 +1,27 @@
+/* The world as the tracer sees it: every top-level object, the bounded ones
+ * in a bounding volume hierarchy (surface area heuristic), the unbounded
+ * ones (planes, ...) in a list beside it. */
+#ifndef RAYLAB_GEOM_WORLD_H
+#define RAYLAB_GEOM_WORLD_H
+
+#include "geom/shape.h"
+
+/* Prepares every object (dropping degenerate ones with a warning naming
+ * their line) and builds the hierarchy. Returns 0, or -1 with err. */
+int scene_prepare(scene *s, rl_diagnostics *diag, rl_error *err);
+
+/* Frees what scene_prepare built (scene_free calls it). */
+void scene_geometry_free(scene_geometry *g);
+
+/* The nearest hit along the ray with tmin < t < tmax. */
+int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx);
+
+/* Statistics of the hierarchy for benchmarks. */
+typedef struct world_stats {
+    int bounded_objects, unbounded_objects, nodes;
+    double build_seconds;
+} world_stats;
+
+void scene_world_stats(const scene *s, world_stats *out);
+
+#endif

@@ -1,0 +1,4 @@
+/* Placeholder: implemented by its owner. */
+#include "raylab/scene.h"
+
+typedef int placeholder_parser;

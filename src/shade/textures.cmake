@@ -1,0 +1,2 @@
+target_sources(raylab_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/texture.c)

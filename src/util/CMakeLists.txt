@@ -1,0 +1,1 @@
+target_sources(raylab_core PRIVATE error.c affine.c grow.c)

@@ -1,0 +1,44 @@
+/* The single check runner: `raylab_tests` runs every suite, `raylab_tests
+ * NAME` runs one (CTest runs them one by one, in parallel). */
+#include <check.h>
+#include <stdio.h>
+#include <string.h>
+
+#define RAYLAB_SUITE(name) Suite *suite_##name(void);
+#include "suites.inc"
+#undef RAYLAB_SUITE
+
+typedef struct suite_entry {
+    const char *name;
+    Suite *(*make)(void);
+} suite_entry;
+
+static const suite_entry all_suites[] = {
+#define RAYLAB_SUITE(name) {#name, suite_##name},
+#include "suites.inc"
+#undef RAYLAB_SUITE
+    {NULL, NULL}};
+
+int main(int argc, char **argv)
+{
+    SRunner *runner = NULL;
+    int i, failed, matched = 0;
+    for (i = 0; all_suites[i].name; i++) {
+        if (argc > 1 && strcmp(argv[1], all_suites[i].name) != 0)
+            continue;
+        matched++;
+        if (!runner)
+            runner = srunner_create(all_suites[i].make());
+        else
+            srunner_add_suite(runner, all_suites[i].make());
+    }
+    if (!runner) {
+        fprintf(stderr, "raylab_tests: no suite named '%s'\n", argc > 1 ? argv[1] : "");
+        return argc > 1 ? 2 : 0;
+    }
+    srunner_run_all(runner, CK_NORMAL);
+    failed = srunner_ntests_failed(runner);
+    srunner_free(runner);
+    (void)matched;
+    return failed == 0 ? 0 : 1;
+}
