@@ -2,6 +2,8 @@
  * bounding volumes and inversion, and the per-render crossing-list stack. */
 #include "geom/shape.h"
 
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -195,6 +197,54 @@ vec3 hit_normal(const hit *h, vec3 point)
 {
     vec3 n = h->object->ops->normal(h->object, h, point);
     return h->flipped ? vec3_neg(n) : n;
+}
+
+vec3 hit_point(const hit *h, const ray *r)
+{
+    const object *o = h->object;
+    if (o->ops->surface_point)
+        return o->ops->surface_point(o, h, r);
+    return ray_at(r, h->t);
+}
+
+/* Largest absolute entry of an affine map: how much it magnifies rounding
+ * errors of the local computation. */
+static double affine_magnitude(const affine *a)
+{
+    double m = 0.0;
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 4; j++)
+            m = fmax(m, fabs(a->m[i][j]));
+    return m;
+}
+
+double hit_point_error(const hit *h, const ray *r, vec3 point)
+{
+    /* 64 ulps of every magnitude that entered the point: generous for the
+     * quadric roots and transforms, still far below any feature size. */
+    const double k = 64.0 * DBL_EPSILON;
+    double magnitude = vec3_max_abs(point) + vec3_max_abs(r->origin) + fabs(h->t) * vec3_max_abs(r->direction);
+    const object *o = h->object;
+    if (!o->xf.is_identity) {
+        /* The local point's error, carried to the world by the transform. */
+        vec3 local = affine_point(&o->xf.to_local, point);
+        magnitude += vec3_max_abs(local) * affine_magnitude(&o->xf.to_world) + affine_magnitude(&o->xf.to_world);
+    }
+    return k * magnitude;
+}
+
+vec3 offset_ray_origin(vec3 point, vec3 normal, vec3 direction, double error)
+{
+    double side = vec3_dot(normal, direction) >= 0.0 ? error : -error;
+    /* Each coordinate is then moved one more ulp away, so that the rounding
+     * of the addition cannot land the origin back on the surface. */
+    vec3 moved = vec3_add_scaled(point, normal, side);
+    vec3 away = vec3_scale(normal, side);
+    moved.x = away.x > 0 ? nextafter(moved.x, INFINITY) : away.x < 0 ? nextafter(moved.x, -INFINITY) : moved.x;
+    moved.y = away.y > 0 ? nextafter(moved.y, INFINITY) : away.y < 0 ? nextafter(moved.y, -INFINITY) : moved.y;
+    moved.z = away.z > 0 ? nextafter(moved.z, INFINITY) : away.z < 0 ? nextafter(moved.z, -INFINITY) : moved.z;
+    return moved;
 }
 
 bbox bbox_transform(const xform *xf, bbox local)

@@ -84,6 +84,11 @@ struct shape_ops {
      * t, and whether t = -infinity is inside. Ignores o->inverted. Returns 0,
      * or -1 when out of memory. */
     int (*crossings)(const object *o, const ray *r, crossing_list *out, geom_ctx *ctx);
+    /* The hit point in world space, refined where the shape allows (a plane
+     * projects it onto itself, a box snaps the face coordinate) so that a
+     * surface at an exact coordinate yields that exact coordinate. NULL:
+     * ray_at(r, h->t). */
+    vec3 (*surface_point)(const object *o, const hit *h, const ray *r);
     /* The unit outward normal in world space at a hit on this primitive. */
     vec3 (*normal)(const object *o, const hit *h, vec3 point);
     /* Closed shapes: is a world point inside? Ignores o->inverted. */
@@ -144,6 +149,19 @@ int object_inside(const object *o, vec3 point);
 bbox object_bounds(const object *o);
 /* The unit normal at a hit, facing out of the solid as inverted/minus leave it. */
 vec3 hit_normal(const hit *h, vec3 point);
+/* The refined world point of a hit (ops->surface_point or ray_at). */
+vec3 hit_point(const hit *h, const ray *r);
+
+/* A bound on the absolute error of a computed hit point: a small multiple
+ * of the machine epsilon times the magnitudes that went into it (the point,
+ * the ray origin, t times the direction, and the object's transform). Never
+ * a fixed epsilon, so scenes behave alike at scale 1e-4 and 1e6. */
+double hit_point_error(const hit *h, const ray *r, vec3 point);
+
+/* Where a secondary ray leaving `point` in `direction` starts: moved off the
+ * surface along the geometric normal, to the side the ray leaves by, by
+ * `error`, so that it cannot hit the same surface at t ~ 0. */
+vec3 offset_ray_origin(vec3 point, vec3 normal, vec3 direction, double error);
 
 /* Does the ray meet the user's bounding volume at all (for any t > tmin)? */
 int bounding_volume_hit(const bounding_volume *b, const ray *r, double tmin, double tmax);
