@@ -1,10 +1,4 @@
-/* The command line (3.2): everything happens in raylab_main. */
-#include <stdio.h>
+/* raylab: the command line of 3.2. */
+#include "app/app.h"
 
-int main(int argc, char **argv)
-{
-    (void)argc;
-    (void)argv;
-    puts("RayLab: not yet");
-    return 0;
-}
+int main(int argc, char **argv) { return raylab_main(argc, argv); }

@@ -11,10 +11,14 @@ set(RAYLAB_TEST_ENV
 set_property(GLOBAL PROPERTY RAYLAB_TEST_SOURCES "")
 set_property(GLOBAL PROPERTY RAYLAB_TEST_SUITES "")
 
-# raylab_add_suite(name file.c): file.c defines `Suite *suite_<name>(void)`.
+# raylab_add_suite(name file.c [MANUAL]): file.c defines `Suite *suite_<name>(void)`.
+# CTest runs it as unit.<name>, unless MANUAL (the folder registers its own test).
 function(raylab_add_suite name source)
   set_property(GLOBAL APPEND PROPERTY RAYLAB_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
   set_property(GLOBAL APPEND PROPERTY RAYLAB_TEST_SUITES ${name})
+  if(NOT "${ARGN}" STREQUAL "MANUAL")
+    set_property(GLOBAL APPEND PROPERTY RAYLAB_TEST_AUTO_SUITES ${name})
+  endif()
 endfunction()
 
 # raylab_add_shell_test(name script.sh [args...]): a POSIX shell test; exit 77 skips.
@@ -54,7 +58,8 @@ target_compile_definitions(raylab_tests PRIVATE
   RAYLAB_BUILD_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(raylab_tests PRIVATE raylab_core PkgConfig::CHECK)
 
-foreach(suite ${test_suites})
+get_property(auto_suites GLOBAL PROPERTY RAYLAB_TEST_AUTO_SUITES)
+foreach(suite ${auto_suites})
   add_test(NAME unit.${suite} COMMAND raylab_tests ${suite})
   set_tests_properties(unit.${suite} PROPERTIES ENVIRONMENT "${RAYLAB_TEST_ENV}")
 endforeach()

@@ -111,7 +111,7 @@ typedef struct scene {
     int all_object_count, all_object_capacity;
     texture **textures;
     int texture_count, texture_capacity;
-    struct scene_image *images; /* loaded image files, each once */
+    struct scene_image **images; /* loaded image files, each once; stable addresses */
     int image_count, image_capacity;
     char **strings;
     int string_count, string_capacity;

@@ -1,1 +1,1 @@
-target_sources(raylab_core PRIVATE options.c)
+target_sources(raylab_core PRIVATE options.c output.c progress.c run.c)

@@ -1,4 +1,271 @@
-/* Placeholder: implemented by its owner. */
-#include "raylab/scene.h"
+/* Command-line flags (3.2). Every flag appears at most once; a value is
+ * attached to its flag with no space between. */
+#include "raylab/options.h"
 
-typedef int placeholder_options;
+#include <stdarg.h>
+#include <string.h>
+
+#include "parse/lexer.h"
+
+/* The same limits as the Globals keywords (docs/limits.md). */
+#define SIDE_MAX 1000000L
+#define RECDEPTH_MAX 100000000L
+
+static int fail(char *message, size_t size, const char *format, ...) RL_PRINTF(3, 4);
+
+static int fail(char *message, size_t size, const char *format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    vsnprintf(message, size, format, args);
+    va_end(args);
+    return -1;
+}
+
+static token word_token(const char *text)
+{
+    token t;
+    t.kind = TOKEN_WORD;
+    t.text = text;
+    t.length = strlen(text);
+    t.loc = srcloc_file("command line");
+    return t;
+}
+
+static int integer_value(const char *flag, const char *text, long lo, long hi, int *out, char *message,
+                         size_t size)
+{
+    token t = word_token(text);
+    const char *why;
+    long v;
+    if (token_integer(&t, &v, &why) != 0)
+        return fail(message, size, "%s takes a whole number, not '%s' (%s)", flag, text, why);
+    if (v < lo || v > hi)
+        return fail(message, size, "%s must be between %ld and %ld, not %ld", flag, lo, hi, v);
+    *out = (int)v;
+    return 0;
+}
+
+static int number_value(const char *flag, const char *text, double lo, double hi, double *out, char *message,
+                        size_t size)
+{
+    token t = word_token(text);
+    const char *why;
+    double v;
+    if (token_number(&t, &v, &why) != 0)
+        return fail(message, size, "%s takes a number, not '%s' (%s)", flag, text, why);
+    if (v < lo || v > hi)
+        return fail(message, size, "%s must be between %g and %g, not %g", flag, lo, hi, v);
+    *out = v;
+    return 0;
+}
+
+static int rows_value(options *o, const char *text, char *message, size_t size)
+{
+    const char *colon = strchr(text, ':');
+    char first[32];
+    size_t n;
+    if (!colon || (n = (size_t)(colon - text)) == 0 || n >= sizeof first)
+        return fail(message, size, "--rows takes A:B (render rows A to B-1), not '%s'", text);
+    memcpy(first, text, n);
+    first[n] = '\0';
+    if (integer_value("--rows", first, 0, SIDE_MAX, &o->row_begin, message, size) != 0 ||
+        integer_value("--rows", colon + 1, 1, SIDE_MAX, &o->row_end, message, size) != 0)
+        return -1;
+    if (o->row_end <= o->row_begin)
+        return fail(message, size, "--rows=%d:%d is empty: B must be greater than A", o->row_begin, o->row_end);
+    o->has_rows = 1;
+    return 0;
+}
+
+/* One flag that takes a value: its name, and where "given" is kept. */
+typedef struct value_flag {
+    const char *name;
+    int kind;
+} value_flag;
+
+enum { F_INPUT, F_OUTPUT, F_FORMAT, F_WIDTH, F_HEIGHT, F_DISPLAY, F_RECDEPTH, F_AA_LEVEL, F_AA_THRESHOLD, F_AA_JITTER };
+
+/* Longest names first, so "-ar" is not read as "-a" + "r". */
+static const value_flag value_flags[] = {
+    {"-ar", F_AA_LEVEL}, {"-at", F_AA_THRESHOLD}, {"-aj", F_AA_JITTER}, {"-i", F_INPUT},
+    {"-o", F_OUTPUT},    {"-f", F_FORMAT},        {"-w", F_WIDTH},      {"-h", F_HEIGHT},
+    {"-d", F_DISPLAY},   {"-r", F_RECDEPTH},
+};
+
+static int *given_flag(options *o, int kind, int *has_input, int *has_output)
+{
+    switch (kind) {
+    case F_INPUT:
+        return has_input;
+    case F_OUTPUT:
+        return has_output;
+    case F_FORMAT:
+        return &o->has_format;
+    case F_WIDTH:
+        return &o->has_width;
+    case F_HEIGHT:
+        return &o->has_height;
+    case F_DISPLAY:
+        return &o->has_display;
+    case F_RECDEPTH:
+        return &o->has_recdepth;
+    case F_AA_LEVEL:
+        return &o->has_aa_level;
+    case F_AA_THRESHOLD:
+        return &o->has_aa_threshold;
+    default:
+        return &o->has_aa_jitter;
+    }
+}
+
+static int set_value(options *o, int kind, const char *flag, const char *value, char *message, size_t size)
+{
+    switch (kind) {
+    case F_INPUT:
+        o->input = value;
+        return 0;
+    case F_OUTPUT:
+        o->output = value;
+        return 0;
+    case F_FORMAT:
+        if (image_format_from_name(value, &o->format) != 0)
+            return fail(message, size, "unknown format '%s' for -f: expected iff, tga, ppm, png or none", value);
+        return 0;
+    case F_WIDTH:
+        return integer_value(flag, value, 1, SIDE_MAX, &o->width, message, size);
+    case F_HEIGHT:
+        return integer_value(flag, value, 1, SIDE_MAX, &o->height, message, size);
+    case F_DISPLAY:
+        return integer_value(flag, value, 0, 1000, &o->display, message, size);
+    case F_RECDEPTH:
+        return integer_value(flag, value, 1, RECDEPTH_MAX, &o->recdepth, message, size);
+    case F_AA_LEVEL:
+        return integer_value(flag, value, 0, 4, &o->aa_level, message, size);
+    case F_AA_THRESHOLD:
+        return number_value(flag, value, 0.0, 3.0, &o->aa_threshold, message, size);
+    default:
+        return number_value(flag, value, 0.0, 1.0, &o->aa_jitter, message, size);
+    }
+}
+
+static int value_argument(options *o, const char *arg, const char *next, int *has_input, int *has_output,
+                          char *message, size_t size)
+{
+    size_t i;
+    for (i = 0; i < sizeof value_flags / sizeof value_flags[0]; i++) {
+        const value_flag *f = &value_flags[i];
+        size_t n = strlen(f->name);
+        int *given;
+        if (strncmp(arg, f->name, n) != 0)
+            continue;
+        given = given_flag(o, f->kind, has_input, has_output);
+        if (*given)
+            return fail(message, size, "%s is given more than once", f->name);
+        if (arg[n] == '\0') {
+            if (next && next[0] != '-')
+                return fail(message, size, "%s needs its value attached with no space, e.g. %s%s (3.2)", f->name,
+                            f->name, next);
+            return fail(message, size, "%s needs a value attached, e.g. %s", f->name,
+                        f->kind == F_INPUT ? "-iscene.rl" : f->kind == F_OUTPUT ? "-oout.tga" : "-w320");
+        }
+        *given = 1;
+        return set_value(o, f->kind, f->name, arg + n, message, size);
+    }
+    return 1; /* not a value flag */
+}
+
+static int switch_argument(options *o, const char *arg, char *message, size_t size)
+{
+    if (strcmp(arg, "-q") == 0 || strcmp(arg, "-t") == 0) {
+        if (o->has_quickscan)
+            return fail(message, size, "-q and -t may be given once, and not both");
+        o->has_quickscan = 1;
+        o->quickscan = arg[1] == 'q';
+    } else if (strcmp(arg, "-l") == 0) {
+        o->list_displays = 1;
+    } else if (strcmp(arg, "-c") == 0) {
+        if (o->resume)
+            return fail(message, size, "-c is given more than once");
+        o->resume = 1;
+    } else if (strcmp(arg, "--help") == 0) {
+        o->help = 1;
+    } else if (strcmp(arg, "--version") == 0) {
+        o->version = 1;
+    } else if (strncmp(arg, "--rows=", 7) == 0) {
+        if (o->has_rows)
+            return fail(message, size, "--rows is given more than once");
+        return rows_value(o, arg + 7, message, size);
+    } else if (strncmp(arg, "--stats=", 8) == 0) {
+        if (o->stats_file || arg[8] == '\0')
+            return fail(message, size, arg[8] ? "--stats=FILE is given more than once" : "--stats= needs a file name");
+        o->stats_file = arg + 8;
+    } else if (strcmp(arg, "--stats") == 0) {
+        o->print_stats = 1;
+    } else if (strcmp(arg, "--progress") == 0 || strcmp(arg, "--quiet") == 0) {
+        o->progress = arg[2] == 'p';
+    } else if (strcmp(arg, "--no-wait") == 0) {
+        o->display_wait = 0;
+    } else if (arg[1] == 'q' || arg[1] == 't' || arg[1] == 'l' || arg[1] == 'c') {
+        return fail(message, size, "-%c takes no value: '%s'", arg[1], arg);
+    } else {
+        return fail(message, size, "unknown flag '%s' (raylab --help lists the flags)", arg);
+    }
+    return 0;
+}
+
+int options_parse(options *o, int argc, char **argv, char *message, size_t size)
+{
+    int i, has_input = 0, has_output = 0;
+    memset(o, 0, sizeof *o);
+    o->progress = -1;
+    o->display_wait = 1;
+    for (i = 1; i < argc; i++) {
+        const char *arg = argv[i];
+        int status;
+        if (arg[0] != '-' || arg[1] == '\0')
+            return fail(message, size, "unexpected argument '%s' (flags take their value attached: -iscene.rl)", arg);
+        status = value_argument(o, arg, i + 1 < argc ? argv[i + 1] : NULL, &has_input, &has_output, message, size);
+        if (status < 0)
+            return -1;
+        if (status > 0 && switch_argument(o, arg, message, size) != 0)
+            return -1;
+    }
+    if (o->help || o->version || o->list_displays)
+        return 0;
+    if (!o->input)
+        return fail(message, size, "no scene given: -i<scene file> is required (raylab --help)");
+    if (o->resume && !o->output)
+        return fail(message, size, "-c continues an interrupted render into its output: give -o<file>");
+    return 0;
+}
+
+void options_print_help(FILE *out)
+{
+    fputs("usage: raylab -i<scene.rl> [-o<image>] [flags]\n"
+          "Renders a RayLab scene. A flag's value is attached to it (-w320, not -w 320).\n"
+          "\n"
+          "  -i<file>     the scene to render (required)\n"
+          "  -o<file>     the output image (required unless the format is none)\n"
+          "  -f<format>   iff (24-bit compressed ILBM, the default), tga, ppm, png or none;\n"
+          "               without -f or `format`, the output's extension chooses\n"
+          "  -w<width>    picture width in pixels (default 200)\n"
+          "  -h<height>   picture height in pixels (default 150)\n"
+          "  -d<mode>     live display mode (0 = none; -l lists them)\n"
+          "  -r<depth>    recursion depth for reflection and refraction (default 10)\n"
+          "  -ar<level>   anti-aliasing level 0..4 (default 0)\n"
+          "  -at<value>   anti-aliasing threshold 0..3 (default 0.3)\n"
+          "  -aj<value>   anti-aliasing jitter 0..1 (default 0.05)\n"
+          "  -q           quick-scan preview\n"
+          "  -t           full trace (the default)\n"
+          "  -l           list the display modes and exit\n"
+          "  -c           continue an interrupted render into the same output\n"
+          "  --rows=A:B   render only rows A to B-1 into a strip image (tools/rl-join joins strips)\n"
+          "  --stats      print statistics at the end; --stats=FILE writes them as JSON\n"
+          "  --progress   show progress even when stderr is not a terminal; --quiet: never\n"
+          "  --no-wait    do not wait for a key at the end when a display is open\n"
+          "  --help       this text;  --version  the version\n"
+          "\n"
+          "ctrl-c stops after the current row and keeps the rows finished so far (exit status 130).\n",
+          out);
+}

@@ -1,4 +1,323 @@
-/* Placeholder: implemented by its owner. */
-#include "raylab/scene.h"
+#include "parse/lexer.h"
 
-typedef int placeholder_lexer;
+#include <float.h>
+#include <limits.h>
+#include <locale.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+void lexer_init(lexer *lx, const char *file, const char *source, size_t size)
+{
+    lx->source = source;
+    lx->size = size;
+    lx->position = 0;
+    lx->line = 1;
+    lx->column = 1;
+    lx->file = file;
+}
+
+static int is_space(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
+/* Bytes that may not appear in a scene file at all: NUL and the control
+ * characters other than white space. Bytes >= 0x80 are allowed (UTF-8
+ * comments and file names). */
+static int is_forbidden(unsigned char c) { return c == 0x7f || (c < 0x20 && !is_space(c)); }
+
+static srcloc lexer_here(const lexer *lx) { return srcloc_make(lx->file, lx->line, lx->column); }
+
+/* Moves past one byte, counting lines: "\n", "\r\n" and a lone "\r" each
+ * end a line. */
+static void lexer_advance(lexer *lx)
+{
+    char c = lx->source[lx->position++];
+    if (c == '\n' || (c == '\r' && (lx->position >= lx->size || lx->source[lx->position] != '\n'))) {
+        lx->line++;
+        lx->column = 1;
+    } else {
+        lx->column++;
+    }
+}
+
+static int forbidden_byte(lexer *lx, rl_error *err)
+{
+    unsigned char c = (unsigned char)lx->source[lx->position];
+    if (c == 0)
+        rl_error_set(err, lexer_here(lx), "NUL byte in the scene file (is this a binary file?)");
+    else
+        rl_error_set(err, lexer_here(lx), "invalid character 0x%02x in the scene file", c);
+    return -1;
+}
+
+/* 4.13: a comment runs from its identifier to the end of the line. */
+static int skip_comment(lexer *lx, rl_error *err)
+{
+    while (lx->position < lx->size) {
+        char c = lx->source[lx->position];
+        if (c == '\n' || c == '\r')
+            return 0;
+        if (c == '\0')
+            return forbidden_byte(lx, err);
+        lexer_advance(lx);
+    }
+    return 0;
+}
+
+/* White space and comments before the next token. */
+static int skip_blanks(lexer *lx, rl_error *err)
+{
+    while (lx->position < lx->size) {
+        unsigned char c = (unsigned char)lx->source[lx->position];
+        if (is_space(c))
+            lexer_advance(lx);
+        else if (c == '#' || c == ';' || c == '*') {
+            if (skip_comment(lx, err) != 0)
+                return -1;
+        } else if (is_forbidden(c))
+            return forbidden_byte(lx, err);
+        else
+            return 0;
+    }
+    return 0;
+}
+
+int lexer_next(lexer *lx, token *out, rl_error *err)
+{
+    size_t start;
+    if (skip_blanks(lx, err) != 0)
+        return -1;
+    out->loc = lexer_here(lx);
+    if (lx->position >= lx->size) {
+        out->kind = TOKEN_EOF;
+        out->text = lx->source + lx->size;
+        out->length = 0;
+        return 0;
+    }
+    start = lx->position;
+    while (lx->position < lx->size) {
+        unsigned char c = (unsigned char)lx->source[lx->position];
+        if (is_space(c))
+            break;
+        if (is_forbidden(c))
+            return forbidden_byte(lx, err);
+        lexer_advance(lx);
+        if (lx->position - start > LEXER_MAX_TOKEN) {
+            rl_error_set(err, out->loc, "word longer than %d characters", LEXER_MAX_TOKEN);
+            return -1;
+        }
+    }
+    out->text = lx->source + start;
+    out->length = lx->position - start;
+    if (token_is(out, ":end"))
+        out->kind = TOKEN_END;
+    else if (out->length > 1 && out->text[out->length - 1] == ':')
+        out->kind = TOKEN_SECTION;
+    else
+        out->kind = TOKEN_WORD;
+    return 0;
+}
+
+static char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? (char)(c - 'A' + 'a') : c; }
+
+int token_is(const token *t, const char *keyword)
+{
+    size_t i;
+    for (i = 0; i < t->length; i++)
+        if (keyword[i] == '\0' || ascii_lower(t->text[i]) != keyword[i])
+            return 0;
+    return keyword[t->length] == '\0';
+}
+
+void token_quote(const token *t, char *buffer, size_t size)
+{
+    size_t n = t->length, i;
+    const size_t shown = 60;
+    if (size == 0)
+        return;
+    if (t->kind == TOKEN_EOF) {
+        snprintf(buffer, size, "end of file");
+        return;
+    }
+    if (n > shown)
+        n = shown;
+    if (n > size - 4)
+        n = size - 4;
+    for (i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)t->text[i];
+        buffer[i] = c < 0x20 || c == 0x7f ? '?' : (char)c;
+    }
+    if (t->length > n && n >= 3)
+        memcpy(buffer + n - 3, "...", 3);
+    buffer[n] = '\0';
+}
+
+/* ---- numbers ---- */
+
+typedef struct decimal {
+    int negative;
+    uint64_t mantissa;  /* the first significant digits */
+    int digit_count;    /* significant digits in mantissa */
+    int truncated;      /* more significant digits followed */
+    long exponent;      /* value = mantissa * 10^exponent */
+} decimal;
+
+/* Syntax of 4.1's decimal numbers, read into a decimal. 0 when well formed. */
+static int scan_decimal(const char *s, size_t n, decimal *d)
+{
+    size_t i = 0;
+    int digits = 0, fraction_digits = 0;
+    long exponent = 0;
+    memset(d, 0, sizeof *d);
+    if (i < n && (s[i] == '+' || s[i] == '-'))
+        d->negative = s[i++] == '-';
+    for (; i < n && s[i] >= '0' && s[i] <= '9'; i++, digits++) {
+        if (d->digit_count == 0 && s[i] == '0')
+            continue;
+        if (d->digit_count < 19) {
+            d->mantissa = d->mantissa * 10 + (uint64_t)(s[i] - '0');
+            d->digit_count++;
+        } else {
+            d->truncated = 1;
+            exponent++;
+        }
+    }
+    if (i < n && s[i] == '.') {
+        for (i++; i < n && s[i] >= '0' && s[i] <= '9'; i++, fraction_digits++) {
+            if (d->digit_count == 0 && s[i] == '0') {
+                exponent--;
+                continue;
+            }
+            if (d->digit_count < 19) {
+                d->mantissa = d->mantissa * 10 + (uint64_t)(s[i] - '0');
+                d->digit_count++;
+                exponent--;
+            } else {
+                d->truncated = 1;
+            }
+        }
+    }
+    if (digits + fraction_digits == 0)
+        return -1;
+    if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+        int exponent_negative = 0, exponent_digits = 0;
+        long written = 0;
+        i++;
+        if (i < n && (s[i] == '+' || s[i] == '-'))
+            exponent_negative = s[i++] == '-';
+        for (; i < n && s[i] >= '0' && s[i] <= '9'; i++, exponent_digits++)
+            if (written < 100000)
+                written = written * 10 + (s[i] - '0');
+        if (exponent_digits == 0)
+            return -1;
+        exponent += exponent_negative ? -written : written;
+    }
+    d->exponent = exponent;
+    return i == n ? 0 : -1;
+}
+
+/* Exact powers of ten up to 1e22 are representable in a double. */
+static const double exact_powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                             1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                             1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/* Clinger's fast path: a mantissa below 2^53 and a power of ten up to 1e22
+ * are both exact, so one multiplication or division rounds correctly. */
+static int convert_fast(const decimal *d, double *value)
+{
+    double m;
+    if (d->truncated || d->mantissa > ((uint64_t)1 << 53) || d->exponent < -22 || d->exponent > 22)
+        return -1;
+    m = (double)d->mantissa;
+    *value = d->exponent >= 0 ? m * exact_powers_of_ten[d->exponent] : m / exact_powers_of_ten[-d->exponent];
+    return 0;
+}
+
+/* Everything else goes to strtod with the "C" locale installed for this
+ * thread only, so the program's locale never changes what a number means. */
+static int convert_with_c_locale(const char *s, size_t n, double *value)
+{
+    char buffer[LEXER_MAX_TOKEN + 1];
+    locale_t c_locale, previous;
+    if (n > LEXER_MAX_TOKEN)
+        return -1;
+    memcpy(buffer, s, n);
+    buffer[n] = '\0';
+    c_locale = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+    if (c_locale == (locale_t)0)
+        return -1;
+    previous = uselocale(c_locale);
+    *value = strtod(buffer, NULL);
+    uselocale(previous);
+    freelocale(c_locale);
+    return 0;
+}
+
+int token_number(const token *t, double *value, const char **why)
+{
+    decimal d;
+    double v;
+    if (t->kind != TOKEN_WORD || scan_decimal(t->text, t->length, &d) != 0) {
+        *why = "not a number";
+        return -1;
+    }
+    if (d.mantissa == 0) {
+        *value = d.negative ? -0.0 : 0.0;
+        return 0;
+    }
+    if (d.exponent + d.digit_count > 310) {
+        *why = "too large (out of the range of double precision)";
+        return -1;
+    }
+    if (d.exponent + d.digit_count < -306) {
+        *why = "too close to zero (out of the range of double precision)";
+        return -1;
+    }
+    if (convert_fast(&d, &v) != 0 && convert_with_c_locale(t->text, t->length, &v) != 0) {
+        *why = "not a number";
+        return -1;
+    }
+    v = fabs(v);
+    if (!isfinite(v)) {
+        *why = "too large (out of the range of double precision)";
+        return -1;
+    }
+    if (v < DBL_MIN) {
+        *why = "too close to zero (out of the range of double precision)";
+        return -1;
+    }
+    *value = d.negative ? -v : v;
+    return 0;
+}
+
+int token_integer(const token *t, long *value, const char **why)
+{
+    size_t i = 0;
+    int negative = 0;
+    long v = 0;
+    if (t->kind != TOKEN_WORD || t->length == 0) {
+        *why = "not a whole number";
+        return -1;
+    }
+    if (t->text[0] == '+' || t->text[0] == '-')
+        negative = t->text[i++] == '-';
+    if (i == t->length) {
+        *why = "not a whole number";
+        return -1;
+    }
+    for (; i < t->length; i++) {
+        char c = t->text[i];
+        if (c < '0' || c > '9') {
+            double ignored;
+            *why = token_number(t, &ignored, why) == 0 ? "not a whole number" : "not a number";
+            return -1;
+        }
+        if (v > (INT_MAX - (c - '0')) / 10) {
+            *why = "too large";
+            return -1;
+        }
+        v = v * 10 + (c - '0');
+    }
+    *value = negative ? -v : v;
+    return 0;
+}

@@ -1,1 +1,1 @@
-target_sources(raylab_core PRIVATE render.c)
+target_sources(raylab_core PRIVATE camera.c trace.c render.c)

@@ -1,4 +1,95 @@
-/* Placeholder: implemented by its owner. */
-#include "raylab/texture.h"
+/* The Whitted shading terms; formulas in docs/shading.md. */
+#include "shade/lighting.h"
 
-typedef int placeholder_lighting;
+#include <math.h>
+
+double lambert_term(vec3 normal, vec3 to_light)
+{
+    double c = vec3_dot(normal, to_light);
+    return c > 0.0 ? c : 0.0;
+}
+
+double phong_term(vec3 normal, vec3 to_light, vec3 to_eye, double phongsize)
+{
+    /* R = 2 (N.L) N - L, the light's mirror direction (4.4.7). */
+    double nl = vec3_dot(normal, to_light);
+    vec3 r = vec3_sub(vec3_scale(normal, 2.0 * nl), to_light);
+    double c = vec3_dot(r, to_eye);
+    if (nl <= 0.0 || c <= 0.0)
+        return 0.0;
+    return pow(c > 1.0 ? 1.0 : c, phongsize);
+}
+
+rgb filtered_local(const texture *t, rgb local)
+{
+    return rgb_make(local.r * (1.0 - t->filter.r), local.g * (1.0 - t->filter.g), local.b * (1.0 - t->filter.b));
+}
+
+rgb ambient_contribution(const texture *t, rgb color) { return filtered_local(t, rgb_scale(color, t->ambient)); }
+
+rgb light_contribution(const texture *t, rgb color, vec3 normal, vec3 to_light, vec3 to_eye, rgb light_color,
+                       rgb transmission)
+{
+    rgb arriving = rgb_mul(light_color, transmission);
+    double diffuse = t->diffuse * lambert_term(normal, to_light);
+    double highlight = t->phong > 0.0 ? t->phong * phong_term(normal, to_light, to_eye, t->phongsize) : 0.0;
+    rgb result = filtered_local(t, rgb_scale(rgb_mul(color, arriving), diffuse));
+    return rgb_add_scaled(result, arriving, highlight);
+}
+
+vec3 reflect_direction(vec3 d, vec3 n) { return vec3_sub(d, vec3_scale(n, 2.0 * vec3_dot(d, n))); }
+
+int refract_direction(vec3 d, vec3 n, double eta, vec3 *out)
+{
+    double cos_i = -vec3_dot(d, n);
+    double sin2_t = eta * eta * (1.0 - cos_i * cos_i);
+    double cos_t;
+    if (sin2_t > 1.0)
+        return 0;
+    cos_t = sqrt(1.0 - sin2_t);
+    *out = vec3_normalize(vec3_add(vec3_scale(d, eta), vec3_scale(n, eta * cos_i - cos_t)));
+    return 1;
+}
+
+double fog_intensity(double distance, double fog_distance)
+{
+    if (fog_distance <= 0.0)
+        return 0.0;
+    if (!isfinite(distance))
+        return 1.0;
+    return -expm1(-distance / fog_distance);
+}
+
+/* Shirley and Chiu's concentric map from [-1,1]^2 onto the unit disc. */
+static void concentric_disc(double a, double b, double *x, double *y)
+{
+    double r, phi;
+    if (a == 0.0 && b == 0.0) {
+        *x = *y = 0.0;
+        return;
+    }
+    if (fabs(a) > fabs(b)) {
+        r = a;
+        phi = (RL_PI / 4.0) * (b / a);
+    } else {
+        r = b;
+        phi = (RL_PI / 2.0) - (RL_PI / 4.0) * (a / b);
+    }
+    *x = r * cos(phi);
+    *y = r * sin(phi);
+}
+
+vec3 soft_light_sample(vec3 centre, double size, vec3 towards, int softness, int i, int j, double jitter, double u,
+                       double v)
+{
+    int cells = softness + 1;
+    double a = -1.0 + 2.0 * ((double)i + 0.5 + jitter * (u - 0.5)) / cells;
+    double b = -1.0 + 2.0 * ((double)j + 0.5 + jitter * (v - 0.5)) / cells;
+    vec3 w = vec3_normalize(vec3_sub(towards, centre));
+    vec3 helper = fabs(w.x) < 0.9 ? vec3_make(1.0, 0.0, 0.0) : vec3_make(0.0, 1.0, 0.0);
+    vec3 e1 = vec3_normalize(vec3_cross(w, helper));
+    vec3 e2 = vec3_cross(w, e1);
+    double x, y, radius = 0.5 * size;
+    concentric_disc(a, b, &x, &y);
+    return vec3_add(centre, vec3_add(vec3_scale(e1, x * radius), vec3_scale(e2, y * radius)));
+}

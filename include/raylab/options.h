@@ -1,0 +1,49 @@
+/* The command line of 3.2: each flag with its argument attached (-w320),
+ * in any order, overriding the scene's Globals; plus our additions (-c,
+ * --rows, --stats, --progress, --help, --version). */
+#ifndef RAYLAB_OPTIONS_H
+#define RAYLAB_OPTIONS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "raylab/image.h"
+
+/* Exit statuses. */
+enum {
+    EXIT_RAYLAB_OK = 0,
+    EXIT_RAYLAB_ERROR = 1,       /* the scene, an image, the render */
+    EXIT_RAYLAB_USAGE = 2,       /* the command line */
+    EXIT_RAYLAB_INTERRUPTED = 130 /* ctrl-c: the rows finished were kept */
+};
+
+typedef struct options {
+    const char *input;  /* -i */
+    const char *output; /* -o */
+    int has_format;
+    image_format format; /* -f */
+    int has_width, width;         /* -w */
+    int has_height, height;       /* -h */
+    int has_display, display;     /* -d */
+    int has_recdepth, recdepth;   /* -r */
+    int has_aa_level, aa_level;   /* -ar */
+    int has_aa_threshold;
+    double aa_threshold;          /* -at */
+    int has_aa_jitter;
+    double aa_jitter;             /* -aj */
+    int has_quickscan, quickscan; /* -q (1) or -t (0) */
+    int list_displays;            /* -l */
+    int help, version;            /* --help, --version */
+    int resume;                   /* -c: continue an interrupted render */
+    int has_rows, row_begin, row_end; /* --rows=A:B, rows A to B-1 */
+    const char *stats_file;       /* --stats=FILE (JSON) */
+    int print_stats;              /* --stats: print statistics to stderr */
+    int progress;                 /* -1 on a terminal, 0 --quiet, 1 --progress */
+    int display_wait;             /* 0 with --no-wait */
+} options;
+
+/* Returns 0, or -1 with a one-line message (no "error:" prefix). */
+int options_parse(options *o, int argc, char **argv, char *message, size_t size);
+void options_print_help(FILE *out);
+
+#endif

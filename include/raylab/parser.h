@@ -1,0 +1,26 @@
+/* Reading scene files (chapter 4): a hand-written tokenizer and a
+ * recursive-descent parser that build the scene graph. The first error stops
+ * the parse and is reported with its file:line:column. */
+#ifndef RAYLAB_PARSER_H
+#define RAYLAB_PARSER_H
+
+#include <stddef.h>
+
+#include "raylab/error.h"
+#include "raylab/scene.h"
+
+/* Sections nest at most this deep (a Csg inside a Csg ...), so no input can
+ * exhaust the C stack. */
+#define PARSER_MAX_NESTING 256
+
+/* The largest scene file read (bytes). */
+#define PARSER_MAX_FILE_SIZE (1L << 30)
+
+/* Parses a whole scene. On success returns 0 and *out owns the scene; on
+ * failure returns -1, fills err, and *out is NULL. Warnings go to diag
+ * (which may be NULL). */
+int scene_parse_file(const char *path, scene **out, rl_diagnostics *diag, rl_error *err);
+int scene_parse_text(const char *name, const char *text, size_t size, scene **out, rl_diagnostics *diag,
+                     rl_error *err);
+
+#endif

@@ -1,0 +1,380 @@
+/* The program (3.2): read the command line and the scene, render the rows
+ * into the output and the display, stop cleanly on ctrl-c. */
+#include <errno.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "app/app.h"
+#include "geom/world.h"
+#include "raylab/display.h"
+#include "raylab/options.h"
+#include "raylab/parser.h"
+
+/* ---- ctrl-c (3.2) ----
+ * The first SIGINT asks the render to stop after the current row; the
+ * second exits at once, removing the temporary file so that any earlier
+ * image stays as it was. Only async-signal-safe calls in the handler. */
+static volatile sig_atomic_t interrupt_count;
+static char interrupt_temp_path[4096];
+
+static void on_interrupt(int signal_number)
+{
+    (void)signal_number;
+    interrupt_count++;
+    if (interrupt_count >= 2) {
+        if (interrupt_temp_path[0])
+            unlink(interrupt_temp_path);
+        _exit(EXIT_RAYLAB_INTERRUPTED);
+    }
+}
+
+static void install_interrupt_handler(void)
+{
+    struct sigaction action;
+    memset(&action, 0, sizeof action);
+    action.sa_handler = on_interrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, NULL);
+}
+
+/* ---- the job: what to render where ---- */
+
+typedef struct job {
+    const options *opts;
+    scene *scene;
+    render_settings settings;
+    image_format format;
+    int display_mode;
+    int row_begin, row_end; /* picture rows to render, end exclusive */
+} job;
+
+static void print_warning(void *user, srcloc loc, const char *message)
+{
+    rl_diagnostics_print_to_stderr(user, loc, message);
+}
+
+static void apply_overrides(job *j)
+{
+    const options *o = j->opts;
+    render_settings *rs = &j->settings;
+    render_settings_from_globals(rs, &j->scene->globals);
+    if (o->has_width)
+        rs->width = o->width;
+    if (o->has_height)
+        rs->height = o->height;
+    if (o->has_recdepth)
+        rs->recdepth = o->recdepth;
+    if (o->has_aa_level)
+        rs->aa_level = o->aa_level;
+    if (o->has_aa_threshold)
+        rs->aa_threshold = o->aa_threshold;
+    if (o->has_aa_jitter)
+        rs->aa_jitter = o->aa_jitter;
+    if (o->has_quickscan)
+        rs->quickscan = o->quickscan;
+    j->display_mode = o->has_display ? o->display : j->scene->globals.display;
+}
+
+/* -f, then the scene's `format`, then the output's extension, then iff. */
+static image_format choose_format(const job *j)
+{
+    image_format f;
+    if (j->opts->has_format)
+        return j->opts->format;
+    if (j->scene->globals.given & GIVEN_FORMAT)
+        return j->scene->globals.format;
+    if (j->opts->output && image_format_from_extension(j->opts->output, &f) == 0)
+        return f;
+    return IMAGE_FORMAT_IFF;
+}
+
+static int check_output(job *j, rl_error *err, int *status)
+{
+    long max_side;
+    int height = j->row_end - j->row_begin;
+    *status = EXIT_RAYLAB_USAGE;
+    if (j->format == IMAGE_FORMAT_NONE)
+        return 0;
+    if (!j->opts->output) {
+        rl_error_set(err, srcloc_file("raylab"), "no output file: give -o<file>, or -fnone to render without one");
+        return -1;
+    }
+    *status = EXIT_RAYLAB_ERROR;
+    if (!image_format_available(j->format)) {
+        rl_error_set(err, srcloc_file(j->opts->output),
+                     "%s output is not available in this build: rebuild RayLab with libpng-dev installed",
+                     image_format_name(j->format));
+        return -1;
+    }
+    max_side = image_format_max_dimension(j->format);
+    if (j->settings.width > max_side || height > max_side) {
+        rl_error_set(err, srcloc_file(j->opts->output), "a %d x %d picture is too large for %s, which stores at most %ld pixels a side",
+                     j->settings.width, height, image_format_name(j->format), max_side);
+        return -1;
+    }
+    return 0;
+}
+
+static int job_setup(job *j, rl_error *err, int *status)
+{
+    apply_overrides(j);
+    j->format = choose_format(j);
+    j->row_begin = 0;
+    j->row_end = j->settings.height;
+    if (j->opts->has_rows) {
+        if (j->opts->row_end > j->settings.height) {
+            rl_error_set(err, srcloc_file("raylab"), "--rows=%d:%d goes past the picture's %d rows",
+                         j->opts->row_begin, j->opts->row_end, j->settings.height);
+            *status = EXIT_RAYLAB_USAGE;
+            return -1;
+        }
+        j->row_begin = j->opts->row_begin;
+        j->row_end = j->opts->row_end;
+    }
+    if (check_output(j, err, status) != 0)
+        return -1;
+    if (j->display_mode != 0 && !display_find(j->display_mode)) {
+        rl_error_set(err, srcloc_file("raylab"), "display mode %d is not available in this build (raylab -l lists the modes)",
+                     j->display_mode);
+        *status = j->opts->has_display ? EXIT_RAYLAB_USAGE : EXIT_RAYLAB_ERROR;
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- the render loop ---- */
+
+typedef struct run_state {
+    job *job;
+    render_ctx *ctx;
+    output_file out;
+    int has_output;
+    const display_ops *display_kind;
+    display *display;
+    unsigned char *row;
+    int first_row; /* the first row this process renders (after a resume) */
+    int rows_done; /* rows in the output so far */
+    progress progress;
+} run_state;
+
+static void open_display(run_state *st)
+{
+    rl_error err;
+    job *j = st->job;
+    char title[512];
+    if (j->display_mode == 0)
+        return;
+    st->display_kind = display_find(j->display_mode);
+    snprintf(title, sizeof title, "RayLab: %s", j->opts->input);
+    st->display = st->display_kind->open(j->settings.width, j->row_end - j->row_begin, title, &err);
+    if (!st->display) {
+        /* A preview is not worth losing a render over. */
+        fprintf(stderr, "raylab: warning: %s; rendering without the display\n", err.message);
+        st->display_kind = NULL;
+    }
+}
+
+/* -c: copies the rows an interrupted render left in the output. */
+static int resume_rows(run_state *st, rl_error *err, int *complete)
+{
+    job *j = st->job;
+    const char *target = j->opts->output;
+    image_reader *reader;
+    int rows, width, total = j->row_end - j->row_begin, y;
+    *complete = 0;
+    if (access(target, F_OK) != 0) {
+        fprintf(stderr, "raylab: %s does not exist yet: rendering it whole\n", target);
+        return 0;
+    }
+    reader = image_reader_open_file(target, j->format, err);
+    if (!reader)
+        return -1;
+    width = image_reader_width(reader);
+    rows = image_reader_height(reader);
+    if (width != j->settings.width || rows > total) {
+        rl_error_set(err, srcloc_file(target), "cannot continue: it is %d x %d but this render is %d x %d", width, rows,
+                     j->settings.width, total);
+        image_reader_close(reader);
+        return -1;
+    }
+    if (rows == total) {
+        *complete = 1;
+        image_reader_close(reader);
+        return 0;
+    }
+    for (y = 0; y < rows; y++) {
+        if (image_reader_read_row(reader, st->row, err) != 0 || output_write_row(&st->out, st->row, err) != 0) {
+            image_reader_close(reader);
+            return -1;
+        }
+    }
+    image_reader_close(reader);
+    st->rows_done = rows;
+    return 0;
+}
+
+static int render_rows(run_state *st, rl_error *err)
+{
+    job *j = st->job;
+    int y;
+    for (y = j->row_begin + st->rows_done; y < j->row_end; y++) {
+        if (interrupt_count)
+            break;
+        if (render_row(st->ctx, y, st->row, err) != 0)
+            return -1;
+        if (st->has_output && output_write_row(&st->out, st->row, err) != 0)
+            return -1;
+        if (st->display)
+            st->display_kind->show_row(st->display, y - j->row_begin, st->row);
+        st->rows_done++;
+        progress_update(&st->progress, st->rows_done);
+    }
+    return 0;
+}
+
+static void report(run_state *st, double started, double cpu_started)
+{
+    job *j = st->job;
+    run_summary summary;
+    render_stats stats;
+    rl_error err;
+    int on_terminal = isatty(STDERR_FILENO);
+    summary.width = j->settings.width;
+    summary.height = j->settings.height;
+    summary.rows_total = j->row_end - j->row_begin;
+    summary.rows_done = st->rows_done;
+    summary.seconds = app_seconds_now() - started;
+    summary.cpu_seconds = app_cpu_seconds() - cpu_started;
+    summary.interrupted = interrupt_count != 0;
+    render_ctx_stats(st->ctx, &stats);
+    if (j->opts->print_stats || (on_terminal && j->opts->progress != 0))
+        stats_print(stderr, &summary, &stats);
+    if (j->opts->stats_file && stats_write_json(j->opts->stats_file, &summary, &stats, &err) != 0)
+        rl_error_print(&err, stderr);
+}
+
+static int finish_output(run_state *st, rl_error *err)
+{
+    job *j = st->job;
+    int total = j->row_end - j->row_begin;
+    if (!st->has_output)
+        return interrupt_count ? EXIT_RAYLAB_INTERRUPTED : EXIT_RAYLAB_OK;
+    if (st->rows_done == 0) {
+        output_discard(&st->out);
+        fprintf(stderr, "raylab: interrupted before the first row was finished; %s was not written\n", j->opts->output);
+        return EXIT_RAYLAB_INTERRUPTED;
+    }
+    if (output_commit(&st->out, st->rows_done, err) != 0) {
+        rl_error_print(err, stderr);
+        return EXIT_RAYLAB_ERROR;
+    }
+    if (st->rows_done < total) {
+        fprintf(stderr, "raylab: interrupted: kept %d of %d rows in %s (run again with -c to finish it)\n",
+                st->rows_done, total, j->opts->output);
+        return EXIT_RAYLAB_INTERRUPTED;
+    }
+    return EXIT_RAYLAB_OK;
+}
+
+static int run_job(job *j, rl_error *err)
+{
+    run_state st;
+    int status = EXIT_RAYLAB_ERROR, complete = 0;
+    double started = app_seconds_now(), cpu_started = app_cpu_seconds();
+    memset(&st, 0, sizeof st);
+    st.job = j;
+    st.row = malloc((size_t)j->settings.width * 3);
+    st.ctx = st.row ? render_ctx_new(j->scene, &j->settings, err) : NULL;
+    if (!st.ctx) {
+        if (!st.row)
+            rl_error_set(err, srcloc_file("raylab"), "out of memory");
+        rl_error_print(err, stderr);
+        free(st.row);
+        return EXIT_RAYLAB_ERROR;
+    }
+    if (j->format != IMAGE_FORMAT_NONE) {
+        if (output_open(&st.out, j->opts->output, j->format, j->settings.width, j->row_end - j->row_begin,
+                        interrupt_temp_path, sizeof interrupt_temp_path, err) != 0)
+            goto failed;
+        st.has_output = 1;
+        if (j->opts->resume && resume_rows(&st, err, &complete) != 0)
+            goto failed;
+        if (complete) {
+            output_discard(&st.out);
+            fprintf(stderr, "raylab: %s is already complete\n", j->opts->output);
+            status = EXIT_RAYLAB_OK;
+            goto done;
+        }
+    }
+    open_display(&st);
+    progress_start(&st.progress, j->opts->progress > 0 || (j->opts->progress < 0 && isatty(STDERR_FILENO)),
+                   j->row_end - j->row_begin);
+    if (render_rows(&st, err) != 0)
+        goto failed;
+    progress_finish(&st.progress);
+    status = finish_output(&st, err);
+    interrupt_temp_path[0] = '\0';
+    report(&st, started, cpu_started);
+    if (st.display) {
+        st.display_kind->finish(st.display, j->opts->display_wait && !interrupt_count);
+        st.display_kind->close(st.display);
+    }
+    goto done;
+failed:
+    rl_error_print(err, stderr);
+    if (st.has_output)
+        output_discard(&st.out);
+    if (st.display)
+        st.display_kind->close(st.display);
+done:
+    interrupt_temp_path[0] = '\0';
+    render_ctx_free(st.ctx);
+    free(st.row);
+    return status;
+}
+
+int raylab_main(int argc, char **argv)
+{
+    options opts;
+    char message[1024];
+    rl_diagnostics diag;
+    rl_error err;
+    job j;
+    int status;
+    if (options_parse(&opts, argc, argv, message, sizeof message) != 0) {
+        fprintf(stderr, "raylab: error: %s\n", message);
+        return EXIT_RAYLAB_USAGE;
+    }
+    if (opts.help) {
+        options_print_help(stdout);
+        return EXIT_RAYLAB_OK;
+    }
+    if (opts.version) {
+        printf("raylab %s (a reimplementation of RayLab 1.1)\n", RAYLAB_VERSION);
+        return EXIT_RAYLAB_OK;
+    }
+    if (opts.list_displays) {
+        display_list(stdout);
+        return EXIT_RAYLAB_OK;
+    }
+    memset(&diag, 0, sizeof diag);
+    diag.warning = print_warning;
+    memset(&j, 0, sizeof j);
+    j.opts = &opts;
+    if (scene_parse_file(opts.input, &j.scene, &diag, &err) != 0) {
+        rl_error_print(&err, stderr);
+        return EXIT_RAYLAB_ERROR;
+    }
+    status = EXIT_RAYLAB_ERROR;
+    if (job_setup(&j, &err, &status) != 0 || (status = EXIT_RAYLAB_ERROR, scene_prepare(j.scene, &diag, &err)) != 0) {
+        rl_error_print(&err, stderr);
+        scene_free(j.scene);
+        return status;
+    }
+    install_interrupt_handler();
+    status = run_job(&j, &err);
+    scene_free(j.scene);
+    return status;
+}

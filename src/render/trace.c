@@ -1,0 +1,222 @@
+/* The Whitted tracer (1.2, docs/shading.md). The colour of a ray is linear
+ * in the colours of the rays it spawns,
+ *     C = fog * F + (1 - fog) * (local + reflect * C_reflected + filter * C_refracted),
+ * so instead of recursing the tracer keeps an explicit stack of rays, each
+ * with the weight its colour carries into the pixel, and adds every ray's
+ * own part straight into the pixel. Any recdepth, even 100000 between two
+ * mirrors, runs in constant C stack. */
+#include <math.h>
+
+#include "geom/world.h"
+#include "render/render_internal.h"
+#include "render/rng.h"
+#include "shade/lighting.h"
+#include "util/grow.h"
+
+/* A shadow ray passes at most this many filtering surfaces. */
+#define SHADOW_MAX_SURFACES 100000
+
+static void push_ray(render_ctx *ctx, const pending_ray *pr)
+{
+    if (ctx->stack_count == ctx->stack_capacity) {
+        pending_ray *grown =
+            rl_grow_array(ctx->stack, &ctx->stack_capacity, ctx->stack_count + 1, sizeof *ctx->stack);
+        if (!grown) {
+            ctx->out_of_memory = 1;
+            return;
+        }
+        ctx->stack = grown;
+    }
+    ctx->stack[ctx->stack_count++] = *pr;
+}
+
+/* 4.9.1, issue 4: the light that reaches `to` from `from`: shadow-casting
+ * surfaces in between multiply it by their filter (4.4.9); an opaque one
+ * stops it. Refraction does not bend shadow rays. */
+static rgb shadow_transmission(render_ctx *ctx, vec3 from, vec3 to)
+{
+    rgb through = rgb_make(1.0, 1.0, 1.0);
+    vec3 delta = vec3_sub(to, from);
+    double distance = vec3_length(delta);
+    ray r;
+    int surfaces;
+    hit h;
+    ctx->stats.shadow_rays++;
+    if (distance == 0.0)
+        return through;
+    r.origin = from;
+    r.direction = vec3_scale(delta, 1.0 / distance);
+    for (surfaces = 0; surfaces < SHADOW_MAX_SURFACES; surfaces++) {
+        vec3 p, n;
+        if (!scene_intersect(ctx->scene, &r, 0.0, distance, &h, &ctx->geom))
+            return through;
+        if (h.object->casts_shadow) {
+            through = rgb_mul(through, h.object->texture->filter);
+            if (rgb_is_black(through))
+                return through;
+        }
+        /* Go on from just beyond the surface. */
+        p = hit_point(&h, &r);
+        n = hit_normal(&h, p);
+        r.origin = offset_ray_origin(p, n, r.direction, hit_point_error(&h, &r, p));
+        distance = vec3_dot(vec3_sub(to, r.origin), r.direction);
+        if (distance <= 0.0)
+            return through;
+    }
+    return rgb_make(0.0, 0.0, 0.0);
+}
+
+/* The unshadowed part of a light seen from p: one shadow ray for a point
+ * light, the mean of (softness + 1)^2 rays over a soft light's disc. */
+static rgb light_transmission(render_ctx *ctx, const light *l, int light_index, vec3 origin, uint64_t id)
+{
+    rgb sum = rgb_make(0.0, 0.0, 0.0);
+    int i, j, cells;
+    if (l->softness == 0 || l->size <= 0.0)
+        return shadow_transmission(ctx, origin, l->location);
+    cells = l->softness + 1;
+    for (j = 0; j < cells; j++) {
+        for (i = 0; i < cells; i++) {
+            uint64_t sample = rng_hash4(id, (uint64_t)light_index, (uint64_t)(j * cells + i), 0);
+            double u = rng_unit(rng_hash2(sample, RNG_SOFT_SHADOW_U));
+            double v = rng_unit(rng_hash2(sample, RNG_SOFT_SHADOW_V));
+            vec3 target = soft_light_sample(l->location, l->size, origin, l->softness, i, j, l->jitter, u, v);
+            sum = rgb_add(sum, shadow_transmission(ctx, origin, target));
+        }
+    }
+    return rgb_scale(sum, 1.0 / ((double)cells * cells));
+}
+
+/* Everything a hit needs for shading. */
+typedef struct shading_point {
+    vec3 point;
+    vec3 normal;   /* unit, facing the incoming ray */
+    int entering;  /* the ray meets the outside of the surface (4.3.2) */
+    double error;  /* bound on the point's error, for ray offsets */
+    const texture *texture;
+    rgb color;     /* the texture's colour at the point */
+} shading_point;
+
+static void shading_point_init(const pending_ray *pr, const hit *h, shading_point *sp)
+{
+    vec3 outward;
+    sp->point = hit_point(h, &pr->r);
+    outward = hit_normal(h, sp->point);
+    /* Which side the ray meets decides entering or leaving; invert has
+     * already flipped the outward normal (4.3.2). */
+    sp->entering = vec3_dot(outward, pr->r.direction) < 0.0;
+    sp->normal = sp->entering ? outward : vec3_neg(outward);
+    sp->error = hit_point_error(h, &pr->r, sp->point);
+    sp->texture = h->object->texture;
+}
+
+/* ambient + the lights (4.4.5-4.4.8), before fog. */
+static rgb local_light(render_ctx *ctx, const pending_ray *pr, const shading_point *sp)
+{
+    const scene *s = ctx->scene;
+    vec3 to_eye = vec3_neg(pr->r.direction);
+    rgb local = ambient_contribution(sp->texture, sp->color);
+    int i;
+    for (i = 0; i < s->light_count; i++) {
+        const light *l = &s->lights[i];
+        vec3 to_light = vec3_sub(l->location, sp->point);
+        vec3 origin;
+        rgb through;
+        if (vec3_dot(to_light, sp->normal) <= 0.0)
+            continue; /* the light is behind the surface: no diffuse, no highlight */
+        to_light = vec3_normalize(to_light);
+        origin = offset_ray_origin(sp->point, sp->normal, to_light, sp->error);
+        through = light_transmission(ctx, l, i, origin, pr->id);
+        if (rgb_is_black(through))
+            continue;
+        local = rgb_add(local, light_contribution(sp->texture, sp->color, sp->normal, to_light, to_eye, l->color,
+                                                  through));
+    }
+    return local;
+}
+
+static void spawn(render_ctx *ctx, const pending_ray *parent, const shading_point *sp, vec3 direction, rgb weight,
+                  uint64_t kind, unsigned long long *counter)
+{
+    pending_ray child;
+    if (rgb_max_component(weight) < ctx->settings.weight_cutoff) {
+        ctx->stats.rays_cut_off++;
+        return;
+    }
+    child.r.direction = direction;
+    child.r.origin = offset_ray_origin(sp->point, sp->normal, direction, sp->error);
+    child.weight = weight;
+    child.depth = parent->depth + 1;
+    child.id = rng_hash2(parent->id, kind);
+    (*counter)++;
+    push_ray(ctx, &child);
+}
+
+/* 4.4.4, 4.4.9, 4.4.10: the mirrored and the refracted ray. */
+static void spawn_children(render_ctx *ctx, const pending_ray *pr, const shading_point *sp, rgb keep)
+{
+    const texture *t = sp->texture;
+    vec3 d = pr->r.direction;
+    if (pr->depth >= ctx->settings.recdepth)
+        return;
+    if (!rgb_is_black(t->reflect))
+        spawn(ctx, pr, sp, reflect_direction(d, sp->normal), rgb_mul(keep, t->reflect), RNG_CHILD_RAY + 1,
+              &ctx->stats.reflected_rays);
+    if (!rgb_is_black(t->filter)) {
+        double eta = sp->entering ? 1.0 / t->ior : t->ior;
+        vec3 refracted;
+        if (t->ior == 1.0)
+            refracted = d;
+        else if (!refract_direction(d, sp->normal, eta, &refracted))
+            refracted = reflect_direction(d, sp->normal); /* total internal reflection */
+        spawn(ctx, pr, sp, refracted, rgb_mul(keep, t->filter), RNG_CHILD_RAY + 2, &ctx->stats.refracted_rays);
+    }
+}
+
+/* One ray: adds its own part to the pixel and pushes the rays it spawns. */
+static void trace_pending(render_ctx *ctx, const pending_ray *pr, rgb *pixel)
+{
+    const render_settings *rs = &ctx->settings;
+    shading_point sp;
+    hit h;
+    double fog;
+    rgb keep;
+    if (!scene_intersect(ctx->scene, &pr->r, 0.0, INFINITY, &h, &ctx->geom)) {
+        /* 4.12.12: with fog, a ray to infinity sees only fog. */
+        *pixel = rgb_add(*pixel, rgb_mul(pr->weight, rs->fog_distance > 0.0 ? rs->fog_color : rs->background));
+        return;
+    }
+    shading_point_init(pr, &h, &sp);
+    fog = fog_intensity(h.t, rs->fog_distance);
+    if (fog > 0.0)
+        *pixel = rgb_add(*pixel, rgb_scale(rgb_mul(pr->weight, rs->fog_color), fog));
+    keep = rgb_scale(pr->weight, 1.0 - fog);
+    if (rs->quickscan) {
+        /* 4.12.9: the colormap's colour at 0, lit from the eye. */
+        rgb base = colormap_lookup(&sp.texture->map, 0.0);
+        double facing = -vec3_dot(sp.normal, pr->r.direction);
+        *pixel = rgb_add(*pixel, rgb_mul(keep, rgb_scale(base, facing)));
+        return;
+    }
+    sp.color = texture_color_at(sp.texture, affine_point(&h.object->world_to_texture, sp.point));
+    *pixel = rgb_add(*pixel, rgb_mul(keep, local_light(ctx, pr, &sp)));
+    spawn_children(ctx, pr, &sp, keep);
+}
+
+rgb trace_camera_ray(render_ctx *ctx, const ray *r, uint64_t id)
+{
+    rgb pixel = rgb_make(0.0, 0.0, 0.0);
+    pending_ray first;
+    int base = ctx->stack_count;
+    first.r = *r;
+    first.weight = rgb_make(1.0, 1.0, 1.0);
+    first.depth = 1;
+    first.id = id;
+    ctx->stats.camera_rays++;
+    push_ray(ctx, &first);
+    while (ctx->stack_count > base) {
+        pending_ray pr = ctx->stack[--ctx->stack_count];
+        trace_pending(ctx, &pr, &pixel);
+    }
+    return pixel;
+}

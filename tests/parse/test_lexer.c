@@ -1,0 +1,232 @@
+/* The tokenizer: words, sections, :end, comments (4.13), case (4.1),
+ * positions, and the bytes it refuses. */
+#include <string.h>
+
+#include "parse/lexer.h"
+#include "support.h"
+
+static void lex_all(const char *text, token *tokens, int max, int *count)
+{
+    lexer lx;
+    rl_error err;
+    int n = 0;
+    lexer_init(&lx, "t.rl", text, strlen(text));
+    for (;;) {
+        ck_assert_int_lt(n, max);
+        ck_assert_msg(lexer_next(&lx, &tokens[n], &err) == 0, "lexing '%s': %s", text, err.message);
+        if (tokens[n++].kind == TOKEN_EOF)
+            break;
+    }
+    *count = n;
+}
+
+START_TEST(words_sections_and_end)
+{
+    token t[16];
+    int n;
+    lex_all("Sphere:\n  centre 0 0 2   # a comment\n  RADIUS 2\n:END\n", t, 16, &n);
+    ck_assert_int_eq(n, 9);
+    ck_assert_int_eq(t[0].kind, TOKEN_SECTION);
+    ck_assert(token_is(&t[0], "sphere:"));
+    ck_assert_int_eq(t[0].loc.line, 1);
+    ck_assert_int_eq(t[0].loc.column, 1);
+    ck_assert_int_eq(t[1].kind, TOKEN_WORD);
+    ck_assert(token_is(&t[1], "centre"));
+    ck_assert_int_eq(t[1].loc.line, 2);
+    ck_assert_int_eq(t[1].loc.column, 3);
+    ck_assert_int_eq(t[4].loc.column, 14);
+    ck_assert(token_is(&t[5], "radius"));
+    ck_assert_int_eq(t[5].loc.line, 3);
+    ck_assert_int_eq(t[6].loc.line, 3);
+    ck_assert_int_eq(t[6].loc.column, 10);
+    ck_assert_int_eq(t[n - 2].kind, TOKEN_END);
+    ck_assert_int_eq(t[n - 2].loc.line, 4);
+    ck_assert_int_eq(t[n - 1].kind, TOKEN_EOF);
+}
+END_TEST
+
+START_TEST(comments_of_4_13)
+{
+    token t[16];
+    int n;
+    /* The example of 4.13: all three comment identifiers, one between a
+     * keyword and its value. */
+    lex_all("Sphere:           # This is a sphere\n"
+            "  centre 0 0 0    ; and it is placed in (0,0,0)\n"
+            "  radius          ***** ok, here comes the radius:\n"
+            "  2\n"
+            ":end\n",
+            t, 16, &n);
+    ck_assert_int_eq(n, 9);
+    ck_assert(token_is(&t[5], "radius"));
+    ck_assert(token_is(&t[6], "2"));
+    ck_assert_int_eq(t[6].loc.line, 4);
+    ck_assert_int_eq(t[7].kind, TOKEN_END);
+}
+END_TEST
+
+START_TEST(line_endings_and_tabs)
+{
+    token t[8];
+    int n;
+    lex_all("a\r\nb\rc\n\td", t, 8, &n);
+    ck_assert_int_eq(n, 5);
+    ck_assert_int_eq(t[1].loc.line, 2);
+    ck_assert_int_eq(t[2].loc.line, 3);
+    ck_assert_int_eq(t[3].loc.line, 4);
+    ck_assert_int_eq(t[3].loc.column, 2);
+}
+END_TEST
+
+START_TEST(comment_only_and_empty)
+{
+    token t[4];
+    int n;
+    lex_all("", t, 4, &n);
+    ck_assert_int_eq(n, 1);
+    ck_assert_int_eq(t[0].loc.line, 1);
+    lex_all("# nothing\n; at all\n* here", t, 4, &n);
+    ck_assert_int_eq(n, 1);
+    ck_assert_int_eq(t[0].loc.line, 3);
+}
+END_TEST
+
+typedef struct bad_input {
+    const char *text;
+    size_t size;
+    int line, column;
+    const char *message;
+} bad_input;
+
+static const bad_input bad_inputs[] = {
+    {"Sphere:\n  radius\0 2", 19, 2, 9, "NUL byte"},
+    {"# comment \0 with NUL", 20, 1, 11, "NUL byte"},
+    {"a \x01 b", 5, 1, 3, "invalid character 0x01"},
+    {"ab\x7f", 3, 1, 3, "invalid character 0x7f"},
+};
+
+START_TEST(refused_bytes)
+{
+    const bad_input *b = &bad_inputs[_i];
+    lexer lx;
+    token t;
+    rl_error err;
+    int status = 0, guard;
+    lexer_init(&lx, "t.rl", b->text, b->size);
+    for (guard = 0; guard < 10; guard++) {
+        status = lexer_next(&lx, &t, &err);
+        if (status != 0 || t.kind == TOKEN_EOF)
+            break;
+    }
+    ck_assert_msg(status == -1, "case %d: no error", _i);
+    ck_assert_int_eq(err.loc.line, b->line);
+    ck_assert_int_eq(err.loc.column, b->column);
+    ck_assert_msg(strstr(err.message, b->message) != NULL, "case %d: '%s'", _i, err.message);
+}
+END_TEST
+
+START_TEST(long_token_refused)
+{
+    static char text[LEXER_MAX_TOKEN + 10];
+    lexer lx;
+    token t;
+    rl_error err;
+    memset(text, 'x', sizeof text - 1);
+    text[0] = ' ';
+    lexer_init(&lx, "t.rl", text, strlen(text));
+    ck_assert_int_eq(lexer_next(&lx, &t, &err), -1);
+    ck_assert_int_eq(err.loc.column, 2);
+    ck_assert_ptr_nonnull(strstr(err.message, "longer than 4096"));
+    /* exactly the limit is fine */
+    lexer_init(&lx, "t.rl", text, LEXER_MAX_TOKEN + 1);
+    ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+    ck_assert_uint_eq(t.length, LEXER_MAX_TOKEN);
+}
+END_TEST
+
+typedef struct number_case {
+    const char *text;
+    double value;
+} number_case;
+
+static const number_case good_numbers[] = {
+    {"0", 0.0},          {"2", 2.0},       {"-8", -8.0},      {"+4", 4.0},         {"1.5", 1.5},
+    {"0.1", 0.1},        {".5", 0.5},      {"5.", 5.0},       {"-.25", -0.25},     {"1e3", 1000.0},
+    {"1E-3", 0.001},     {"2.5e+2", 250.0}, {"0.3", 0.3},     {"123456789012345678901234567890", 123456789012345678901234567890.0},
+    {"1e300", 1e300},    {"3.14159265358979323846", 3.14159265358979323846}, {"1e-300", 1e-300},
+    {"0000.000100", 1e-4}, {"9007199254740993", 9007199254740992.0},
+};
+
+START_TEST(numbers_read_exactly)
+{
+    const number_case *c = &good_numbers[_i];
+    token t;
+    double v;
+    const char *why;
+    t.kind = TOKEN_WORD;
+    t.text = c->text;
+    t.length = strlen(c->text);
+    ck_assert_msg(token_number(&t, &v, &why) == 0, "'%s' refused", c->text);
+    ck_assert_msg(v == c->value, "'%s' read as %.17g, expected %.17g", c->text, v, c->value);
+}
+END_TEST
+
+static const char *const bad_numbers[] = {"1e999", "-1e999", "1e-999", "nan", "inf", "-inf", "1.2.3", "1e",
+                                          "--1",   "0x10",   "1,5",    "",    ".",   "e5",  "1e+",  "2#x",
+                                          "12abc", "+",      "1 "};
+
+START_TEST(numbers_refused)
+{
+    token t;
+    double v;
+    const char *why = NULL;
+    t.kind = TOKEN_WORD;
+    t.text = bad_numbers[_i];
+    t.length = strlen(bad_numbers[_i]);
+    ck_assert_msg(token_number(&t, &v, &why) != 0, "'%s' accepted as %g", bad_numbers[_i], v);
+    ck_assert_ptr_nonnull(why);
+}
+END_TEST
+
+START_TEST(integers)
+{
+    token t;
+    long v;
+    const char *why;
+    t.kind = TOKEN_WORD;
+    t.text = "320";
+    t.length = 3;
+    ck_assert_int_eq(token_integer(&t, &v, &why), 0);
+    ck_assert_int_eq(v, 320);
+    t.text = "2147483647";
+    t.length = 10;
+    ck_assert_int_eq(token_integer(&t, &v, &why), 0);
+    t.text = "2147483648";
+    ck_assert_int_eq(token_integer(&t, &v, &why), -1);
+    ck_assert_str_eq(why, "too large");
+    t.text = "3.5";
+    t.length = 3;
+    ck_assert_int_eq(token_integer(&t, &v, &why), -1);
+    ck_assert_str_eq(why, "not a whole number");
+    t.text = "abc";
+    ck_assert_int_eq(token_integer(&t, &v, &why), -1);
+    ck_assert_str_eq(why, "not a number");
+}
+END_TEST
+
+Suite *suite_lexer(void)
+{
+    Suite *s = suite_create("lexer");
+    TCase *tc = tcase_create("lexer");
+    tcase_add_test(tc, words_sections_and_end);
+    tcase_add_test(tc, comments_of_4_13);
+    tcase_add_test(tc, line_endings_and_tabs);
+    tcase_add_test(tc, comment_only_and_empty);
+    tcase_add_loop_test(tc, refused_bytes, 0, (int)(sizeof bad_inputs / sizeof bad_inputs[0]));
+    tcase_add_test(tc, long_token_refused);
+    tcase_add_loop_test(tc, numbers_read_exactly, 0, (int)(sizeof good_numbers / sizeof good_numbers[0]));
+    tcase_add_loop_test(tc, numbers_refused, 0, (int)(sizeof bad_numbers / sizeof bad_numbers[0]));
+    tcase_add_test(tc, integers);
+    suite_add_tcase(s, tc);
+    return s;
+}
