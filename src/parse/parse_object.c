@@ -217,6 +217,7 @@ typedef struct shape_params {
     int has_height, has_end;
     object *list;      /* trianglelist: made first, triangles added as read */
     long list_count;
+    srcloc keyword_loc; /* of the keyword being read, for messages */
 } shape_params;
 
 typedef struct shape_syntax {
@@ -372,7 +373,7 @@ static void cylinder_defaults(shape_params *s)
 }
 static void cylinder_item(parser *p, shape_params *s, int which)
 {
-    srcloc loc = p->tok.loc;
+    srcloc loc = s->keyword_loc;
     if (which == 0) {
         s->radius = parse_positive(p, "the cylinder's radius");
     } else if (which == 1) {
@@ -385,9 +386,10 @@ static void cylinder_item(parser *p, shape_params *s, int which)
     } else {
         if (s->has_end)
             parse_error(p, loc, "a cylinder takes either 'end' or RayLab 1.0's 'height', not both (4.2.8)");
+        srcloc value_loc = p->tok.loc;
         s->height = parse_number(p, "the cylinder's height");
         if (s->height == 0.0)
-            parse_error(p, loc, "the cylinder's height must not be 0");
+            parse_error(p, value_loc, "the cylinder's height must not be 0");
         s->has_height = 1;
     }
 }
@@ -518,6 +520,7 @@ static object *shape_section(parser *p, const shape_syntax *syntax)
                 parse_warn(p, p->tok.loc, "'%s' is given more than once in this %s; the last one is used", found,
                            syntax->kind);
             seen |= 1ul << which;
+            params.keyword_loc = p->tok.loc;
             parse_next(p);
             syntax->item(p, &params, which);
         } else if (!object_item(p, &b)) {

@@ -137,18 +137,21 @@ static void colormap_item(parser *p, texture *t)
     colormap_free(&t->map);
     for (i = 0; i < count; i++) {
         srcloc loc = p->tok.loc;
-        char what[128];
+        char what[128], here[40], before[40];
         double position;
         colormap_entry *grown;
         snprintf(what, sizeof what, "the position of colormap entry %ld of %ld", i + 1, count);
         position = parse_number_in(p, what, 0.0, 1.0);
+        parse_format_number(position, here, sizeof here);
         if (i == 0 && position != 0.0)
-            parse_error(p, loc, "the first colormap entry must be at 0.0, not %.17g (4.4.2)", position);
-        if (i > 0 && position < t->map.entries[i - 1].position)
-            parse_error(p, loc, "colormap entries must be in ascending order: %.17g comes after %.17g (4.4.2)",
-                        position, t->map.entries[i - 1].position);
+            parse_error(p, loc, "the first colormap entry must be at 0.0, not %s (4.4.2)", here);
+        if (i > 0 && position < t->map.entries[i - 1].position) {
+            parse_format_number(t->map.entries[i - 1].position, before, sizeof before);
+            parse_error(p, loc, "colormap entries must be in ascending order: %s comes after %s (4.4.2)", here,
+                        before);
+        }
         if (i == count - 1 && position != 1.0)
-            parse_error(p, loc, "the last colormap entry must be at 1.0, not %.17g (4.4.2)", position);
+            parse_error(p, loc, "the last colormap entry must be at 1.0, not %s (4.4.2)", here);
         grown = rl_grow_array(t->map.entries, &capacity, (int)i + 1, sizeof *t->map.entries);
         if (!grown)
             parse_out_of_memory(p);

@@ -165,9 +165,19 @@ double parse_number(parser *p, const char *what)
     return value;
 }
 
+/* The shortest of %.15g and %.17g that reads back as the same number. */
+void parse_format_number(double value, char *buffer, size_t size)
+{
+    snprintf(buffer, size, "%.15g", value);
+    if (strtod(buffer, NULL) != value)
+        snprintf(buffer, size, "%.17g", value);
+}
+
 static void range_error(parser *p, srcloc loc, const char *what, double value, const char *range)
 {
-    parse_error(p, loc, "%s must be %s, not %.17g", what, range, value);
+    char number[40];
+    parse_format_number(value, number, sizeof number);
+    parse_error(p, loc, "%s must be %s, not %s", what, range, number);
 }
 
 double parse_number_in(parser *p, const char *what, double lo, double hi)
@@ -640,6 +650,10 @@ int scene_parse_text(const char *name, const char *text, size_t size, scene **ou
     }
     lexer_init(&p->lx, p->scene->file, text, size);
     if (setjmp(p->on_error) != 0) {
+        /* The scene owned the file name the location points to; the
+         * caller's copy outlives it. */
+        if (err->loc.file == p->scene->file)
+            err->loc.file = name;
         scene_free(p->scene);
         free(p);
         return -1;

@@ -51,6 +51,7 @@ void parse_enter(parser *p, const token *opener);
 void parse_leave(parser *p);
 
 /* ---- values ---- */
+void parse_format_number(double value, char *buffer, size_t size);
 double parse_number(parser *p, const char *what);
 double parse_number_in(parser *p, const char *what, double lo, double hi);
 double parse_positive(parser *p, const char *what);     /* > 0 */

@@ -1,6 +1,7 @@
 /* The parser: every section and keyword, every default of chapter 4, and
  * what textures and transforms attach to. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "geom/box.h"

@@ -1,0 +1,50 @@
+# Shared by the shell tests: a scratch directory, assertions that say what
+# went wrong, and the paths CTest passes in the environment.
+set -u
+: "${RAYLAB:?RAYLAB must name the raylab binary}"
+: "${RAYLAB_SOURCE_DIR:?}"
+: "${RAYLAB_TOOLS_DIR:=$RAYLAB_BUILD_DIR/tools}"
+scenes="$RAYLAB_SOURCE_DIR/scenes"
+work=$(mktemp -d "${TMPDIR:-/tmp}/raylab-test.XXXXXX")
+trap 'rm -rf "$work"' EXIT INT TERM
+failures=0
+
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# expect_status WANT COMMAND...: runs the command, output to $work/out and $work/err.
+expect_status() {
+  want=$1
+  shift
+  "$@" >"$work/out" 2>"$work/err"
+  got=$?
+  if [ "$got" != "$want" ]; then
+    fail "exit status $got, expected $want: $*"
+    sed 's/^/  stderr: /' "$work/err" | head -5
+  fi
+}
+
+# expect_stderr TEXT: the last command's stderr contains TEXT.
+expect_stderr() {
+  grep -qF -- "$1" "$work/err" || { fail "stderr lacks '$1'"; sed 's/^/  stderr: /' "$work/err" | head -5; }
+}
+
+expect_stdout() {
+  grep -qF -- "$1" "$work/out" || { fail "stdout lacks '$1'"; sed 's/^/  stdout: /' "$work/out" | head -5; }
+}
+
+# bytes FILE OFFSET COUNT: the bytes as unsigned decimals on one line.
+bytes() {
+  od -An -tu1 -j "$2" -N "$3" "$1" | tr -s ' \n' '  ' | sed 's/^ //; s/ $//'
+}
+
+finish() {
+  if [ "$failures" -gt 0 ]; then
+    echo "$failures check(s) failed"
+    exit 1
+  fi
+  echo "all checks passed"
+  exit 0
+}

@@ -1,0 +1,69 @@
+# 3.2: flags with attached values in any order, overriding Globals; errors
+# exit 2 with a message; -l, --help, --version.
+. "$(dirname "$0")/lib.sh"
+cd "$work"
+demo="$scenes/demo1.rl"
+
+expect_status 0 "$RAYLAB" --help
+expect_stdout "usage: raylab -i<scene.rl>"
+expect_status 0 "$RAYLAB" --version
+expect_stdout "raylab "
+expect_status 0 "$RAYLAB" -l
+expect_stdout "0 "
+expect_stdout "null"
+
+# overrides: -w -h change the picture size, -fppm the format
+expect_status 0 "$RAYLAB" -w40 -fppm -oa.ppm -h30 -i"$demo"
+head -c 15 a.ppm | grep -q "^P6" || fail "a.ppm is not P6"
+[ "$(sed -n 2p a.ppm)" = "40 30" ] || fail "a.ppm size line '$(sed -n 2p a.ppm)', expected '40 30'"
+# the extension chooses the format when neither -f nor `format` does
+expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -ob.ppm
+[ "$(head -c 2 b.ppm)" = P6 ] || fail "b.ppm not chosen by its extension"
+expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -oc.img
+[ "$(head -c 4 c.img)" = FORM ] || fail "c.img is not IFF, the default format"
+# -fnone needs no output
+expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -fnone
+# quickscan, trace, recursion, anti-aliasing flags are accepted
+expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -q -r1 -ar2 -at0.1 -aj0.5 -fnone
+expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -t -fnone
+
+# errors: status 2, a clear message
+expect_status 2 "$RAYLAB"
+expect_stderr "no scene given"
+expect_status 2 "$RAYLAB" -i
+expect_stderr "-i needs a value attached"
+expect_status 2 "$RAYLAB" -i "$demo"
+expect_stderr "needs its value attached with no space"
+expect_status 2 "$RAYLAB" -i"$demo" -w320 -w640 -fnone
+expect_stderr "-w is given more than once"
+expect_status 2 "$RAYLAB" -i"$demo" -wabc -fnone
+expect_stderr "-w takes a whole number, not 'abc'"
+expect_status 2 "$RAYLAB" -i"$demo" -w0 -fnone
+expect_stderr "-w must be between 1 and"
+expect_status 2 "$RAYLAB" -i"$demo" -ar5 -fnone
+expect_stderr "-ar must be between 0 and 4"
+expect_status 2 "$RAYLAB" -i"$demo" -at-1 -fnone
+expect_stderr "-at must be between 0 and 3"
+expect_status 2 "$RAYLAB" -i"$demo" -fgif
+expect_stderr "unknown format 'gif'"
+expect_status 2 "$RAYLAB" -i"$demo" -x
+expect_stderr "unknown flag '-x'"
+expect_status 2 "$RAYLAB" -i"$demo" -q -t -fnone
+expect_stderr "-q and -t"
+expect_status 2 "$RAYLAB" -i"$demo" -qx -fnone
+expect_stderr "-q takes no value"
+expect_status 2 "$RAYLAB" -i"$demo" stray
+expect_stderr "unexpected argument 'stray'"
+expect_status 2 "$RAYLAB" -i"$demo"
+expect_stderr "no output file"
+expect_status 2 "$RAYLAB" -i"$demo" -d999 -fnone
+expect_stderr "display mode 999 is not available"
+expect_status 2 "$RAYLAB" -i"$demo" --rows=5:2 -fnone
+expect_stderr "--rows=5:2 is empty"
+expect_status 2 "$RAYLAB" -i"$demo" --rows=0:241 -fnone
+expect_stderr "goes past the picture's 240 rows"
+# sizes a format cannot store are refused before rendering (TGA, IFF: 65535)
+expect_status 1 "$RAYLAB" -i"$demo" -w70000 -h1 -obig.tga
+expect_stderr "too large for tga"
+[ ! -e big.tga ] || fail "big.tga was written"
+finish
