@@ -144,20 +144,28 @@ static int corner_square(int cells, long gx, long gy)
     return s;
 }
 
+void aa_grid_position(const render_ctx *ctx, long gx, long gy, double *px, double *py)
+{
+    int cells = ctx->cells;
+    *px = (double)gx / cells;
+    *py = (double)gy / cells;
+    if (ctx->settings.aa_jitter > 0.0) {
+        uint64_t id = rng_hash4((uint64_t)gx, (uint64_t)gy, (uint64_t)ctx->settings.aa_level, 1);
+        double square = (double)corner_square(cells, gx, gy) / cells;
+        double amount = ctx->settings.aa_jitter * square;
+        *px += amount * (rng_unit(rng_hash2(id, RNG_AA_JITTER_X)) - 0.5);
+        *py += amount * (rng_unit(rng_hash2(id, RNG_AA_JITTER_Y)) - 0.5);
+    }
+}
+
 static rgb grid_sample(render_ctx *ctx, long gx, int local_y, int y)
 {
     aa_sample *cell = &ctx->cache[(long)local_y * ctx->cache_columns + gx];
     if (!cell->done) {
-        int cells = ctx->cells;
-        long gy = (long)y * cells + local_y;
+        long gy = (long)y * ctx->cells + local_y;
         uint64_t id = rng_hash4((uint64_t)gx, (uint64_t)gy, (uint64_t)ctx->settings.aa_level, 1);
-        double px = (double)gx / cells, py = (double)gy / cells;
-        if (ctx->settings.aa_jitter > 0.0) {
-            double square = (double)corner_square(cells, gx, gy) / cells;
-            double amount = ctx->settings.aa_jitter * square;
-            px += amount * (rng_unit(rng_hash2(id, RNG_AA_JITTER_X)) - 0.5);
-            py += amount * (rng_unit(rng_hash2(id, RNG_AA_JITTER_Y)) - 0.5);
-        }
+        double px, py;
+        aa_grid_position(ctx, gx, gy, &px, &py);
         cell->color = trace_through(ctx, px, py, id);
         cell->done = 1;
     }

@@ -60,6 +60,10 @@ vec3 camera_direction(const camera_frame *frame, double x, double y);
  * corner colours, clamped to 0..1 as they would be written. */
 double aa_corner_difference(const rgb corner[4]);
 
+/* Where grid point (gx, gy) of the anti-aliasing grid samples the picture,
+ * in pixels: the point itself, moved by its hashed jitter. */
+void aa_grid_position(const render_ctx *ctx, long gx, long gy, double *px, double *py);
+
 /* The colour seen along a camera ray; `id` seeds its hashed randomness. */
 rgb trace_camera_ray(render_ctx *ctx, const ray *r, uint64_t id);
 

@@ -1,0 +1,2 @@
+raylab_add_suite(trace test_trace.c)
+raylab_add_suite(antialias test_antialias.c)

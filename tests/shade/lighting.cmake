@@ -1,0 +1,1 @@
+raylab_add_suite(lighting test_lighting.c)

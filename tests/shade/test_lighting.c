@@ -1,0 +1,158 @@
+/* Each term of the shading model at known angles (docs/shading.md). */
+#include <math.h>
+#include <string.h>
+
+#include "shade/lighting.h"
+#include "support.h"
+
+static vec3 unit(double x, double y, double z) { return vec3_normalize(vec3_make(x, y, z)); }
+
+START_TEST(lambert_at_known_angles)
+{
+    vec3 n = vec3_make(0, 0, 1);
+    ck_assert(lambert_term(n, vec3_make(0, 0, 1)) == 1.0);
+    ck_assert(fabs(lambert_term(n, unit(1, 0, 1)) - sqrt(0.5)) < 1e-15);
+    ck_assert(fabs(lambert_term(n, unit(sqrt(3.0), 0, 1)) - 0.5) < 1e-15); /* 60 degrees */
+    ck_assert(lambert_term(n, vec3_make(1, 0, 0)) == 0.0);
+    ck_assert(lambert_term(n, unit(0, 1, -1)) == 0.0); /* behind: clamped */
+}
+END_TEST
+
+START_TEST(highlight_peak_and_width)
+{
+    vec3 n = vec3_make(0, 0, 1);
+    vec3 l = unit(1, 0, 1);
+    vec3 mirror = unit(-1, 0, 1);
+    /* peak: the eye on the light's mirror direction */
+    ck_assert(fabs(phong_term(n, l, mirror, 10.0) - 1.0) < 1e-14);
+    /* width: 10 degrees off the mirror direction, cos(10 deg)^phongsize */
+    {
+        double a = 10.0 * RL_PI / 180.0;
+        vec3 off = vec3_make(-sin(RL_PI / 4 + a), 0, cos(RL_PI / 4 + a));
+        ck_assert(fabs(phong_term(n, l, off, 10.0) - pow(cos(a), 10.0)) < 1e-12);
+        ck_assert(fabs(phong_term(n, l, off, 100.0) - pow(cos(a), 100.0)) < 1e-12);
+        ck_assert(phong_term(n, l, off, 100.0) < phong_term(n, l, off, 10.0));
+    }
+    /* no highlight from a light behind the surface */
+    ck_assert(phong_term(n, unit(1, 0, -1), mirror, 10.0) == 0.0);
+}
+END_TEST
+
+START_TEST(contribution_colours)
+{
+    texture t;
+    rgb c;
+    vec3 n = vec3_make(0, 0, 1);
+    memset(&t, 0, sizeof t);
+    t.diffuse = 0.8;
+    t.phong = 0.5;
+    t.phongsize = 10.0;
+    /* 4.4.7: the highlight has the light's colour, not the object's: a
+     * black object under a green light shows a green highlight */
+    c = light_contribution(&t, rgb_make(0, 0, 0), n, n, n, rgb_make(0, 1, 0), rgb_make(1, 1, 1));
+    ck_assert(c.r == 0.0 && fabs(c.g - 0.5) < 1e-15 && c.b == 0.0);
+    /* diffuse: object colour x light colour x diffuse x N.L */
+    t.phong = 0.0;
+    c = light_contribution(&t, rgb_make(1, 0.5, 0.25), n, unit(sqrt(3.0), 0, 1), n, rgb_make(1, 1, 0.5),
+                           rgb_make(1, 1, 1));
+    ck_assert(fabs(c.r - 0.4) < 1e-15 && fabs(c.g - 0.2) < 1e-15 && fabs(c.b - 0.05) < 1e-15);
+    /* a filtered (shadowed through glass) light is tinted */
+    c = light_contribution(&t, rgb_make(1, 1, 1), n, n, n, rgb_make(1, 1, 1), rgb_make(0.5, 0, 1));
+    ck_assert(fabs(c.r - 0.4) < 1e-15 && c.g == 0.0 && fabs(c.b - 0.8) < 1e-15);
+    /* 4.4.6: ambient x colour; and the local colour scaled by 1 - filter */
+    t.ambient = 0.2;
+    t.filter = rgb_make(1, 0.5, 0);
+    c = ambient_contribution(&t, rgb_make(1, 1, 1));
+    ck_assert(c.r == 0.0 && fabs(c.g - 0.1) < 1e-15 && fabs(c.b - 0.2) < 1e-15);
+}
+END_TEST
+
+START_TEST(mirror_direction)
+{
+    vec3 r = reflect_direction(unit(1, 0, -1), vec3_make(0, 0, 1));
+    ck_assert_vec3_near(r, sqrt(0.5), 0, sqrt(0.5), 1e-15);
+}
+END_TEST
+
+START_TEST(snell_at_known_angles)
+{
+    vec3 n = vec3_make(0, 0, 1), t;
+    double eta = 1.0 / 1.5;
+    double incidence = 45.0 * RL_PI / 180.0;
+    vec3 d = vec3_make(sin(incidence), 0, -cos(incidence));
+    double sin_t;
+    ck_assert_int_eq(refract_direction(d, n, eta, &t), 1);
+    /* n1 sin(i) = n2 sin(t) */
+    sin_t = sin(incidence) / 1.5;
+    ck_assert_vec3_near(t, sin_t, 0, -sqrt(1 - sin_t * sin_t), 1e-15);
+    /* straight in, straight through */
+    ck_assert_int_eq(refract_direction(vec3_make(0, 0, -1), n, eta, &t), 1);
+    ck_assert_vec3_near(t, 0, 0, -1, 1e-15);
+    /* leaving glass: the critical angle is asin(1/1.5) = 41.81 degrees */
+    {
+        double critical = asin(1.0 / 1.5);
+        vec3 below = vec3_make(sin(critical - 1e-6), 0, -cos(critical - 1e-6));
+        vec3 beyond = vec3_make(sin(critical + 1e-6), 0, -cos(critical + 1e-6));
+        ck_assert_int_eq(refract_direction(below, n, 1.5, &t), 1);
+        ck_assert(fabs(t.z) < 1e-2); /* nearly grazing */
+        ck_assert_int_eq(refract_direction(beyond, n, 1.5, &t), 0); /* total internal reflection */
+    }
+}
+END_TEST
+
+START_TEST(fog_at_known_distances)
+{
+    /* 4.12.12: 63 % at the fog distance */
+    ck_assert(fabs(fog_intensity(20.0, 20.0) - (1.0 - exp(-1.0))) < 1e-15);
+    ck_assert(fabs(fog_intensity(20.0, 20.0) - 0.6321205588285577) < 1e-15);
+    ck_assert(fog_intensity(0.0, 20.0) == 0.0);
+    ck_assert(fabs(fog_intensity(40.0, 20.0) - (1.0 - exp(-2.0))) < 1e-15);
+    ck_assert(fog_intensity(INFINITY, 20.0) == 1.0);
+    ck_assert(fog_intensity(5.0, 0.0) == 0.0);
+    ck_assert(fog_intensity(5.0, -3.0) == 0.0);
+}
+END_TEST
+
+START_TEST(soft_light_samples_on_the_disc)
+{
+    vec3 centre = vec3_make(0, 0, 10), towards = vec3_make(0, 0, 0);
+    int i, j, n = 4;
+    double size = 2.0;
+    vec3 sum = vec3_make(0, 0, 0);
+    for (j = 0; j <= n; j++) {
+        for (i = 0; i <= n; i++) {
+            vec3 p = soft_light_sample(centre, size, towards, n, i, j, 0.0, 0.5, 0.5);
+            vec3 d = vec3_sub(p, centre);
+            /* in the plane facing the point, within the radius */
+            ck_assert(fabs(d.z) < 1e-15);
+            ck_assert(vec3_length(d) <= 0.5 * size + 1e-15);
+            sum = vec3_add(sum, d);
+        }
+    }
+    /* the jitter-free grid is symmetric about the centre */
+    ck_assert(vec3_length(sum) < 1e-12);
+    /* the middle cell of an odd grid is the centre */
+    ck_assert_vec3_near(soft_light_sample(centre, size, towards, 2, 1, 1, 0.0, 0.9, 0.1), 0, 0, 10, 1e-15);
+    /* jitter moves within the cell */
+    {
+        vec3 a = soft_light_sample(centre, size, towards, 2, 1, 1, 1.0, 0.9, 0.1);
+        ck_assert(vec3_length(vec3_sub(a, centre)) > 0.0);
+        ck_assert(vec3_length(vec3_sub(a, centre)) <= size / 3.0 * 0.5 * sqrt(2.0) + 1e-12);
+    }
+}
+END_TEST
+
+Suite *suite_lighting(void)
+{
+    Suite *s = suite_create("lighting");
+    TCase *tc = tcase_create("terms");
+    tcase_add_test(tc, lambert_at_known_angles);
+    tcase_add_test(tc, highlight_peak_and_width);
+    tcase_add_test(tc, contribution_colours);
+    tcase_add_test(tc, mirror_direction);
+    tcase_add_test(tc, snell_at_known_angles);
+    tcase_add_test(tc, fog_at_known_distances);
+    tcase_add_test(tc, soft_light_samples_on_the_disc);
+    suite_add_tcase(s, tc);
+    return s;
+}
