@@ -40,6 +40,9 @@ typedef struct options {
     int print_stats;              /* --stats: print statistics to stderr */
     int progress;                 /* -1 on a terminal, 0 --quiet, 1 --progress */
     int display_wait;             /* 0 with --no-wait */
+    int interrupt_after;          /* --interrupt-after=N: raise SIGINT after N rows (a test hook) */
+    int has_weight_cutoff;
+    double weight_cutoff;         /* --weight-cutoff=W (benchmarks; docs/shading.md) */
 } options;
 
 /* Returns 0, or -1 with a one-line message (no "error:" prefix). */

@@ -206,6 +206,11 @@ static int switch_argument(options *o, const char *arg, char *message, size_t si
         o->progress = arg[2] == 'p';
     } else if (strcmp(arg, "--no-wait") == 0) {
         o->display_wait = 0;
+    } else if (strncmp(arg, "--interrupt-after=", 18) == 0) {
+        return integer_value("--interrupt-after", arg + 18, 0, SIDE_MAX, &o->interrupt_after, message, size);
+    } else if (strncmp(arg, "--weight-cutoff=", 16) == 0) {
+        o->has_weight_cutoff = 1;
+        return number_value("--weight-cutoff", arg + 16, 0.0, 1.0, &o->weight_cutoff, message, size);
     } else if (arg[1] == 'q' || arg[1] == 't' || arg[1] == 'l' || arg[1] == 'c') {
         return fail(message, size, "-%c takes no value: '%s'", arg[1], arg);
     } else {

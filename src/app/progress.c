@@ -22,6 +22,7 @@ void progress_start(progress *p, int enabled, int rows_total)
     p->start = app_seconds_now();
     p->last_shown = -1.0;
     p->rows_total = rows_total;
+    progress_update(p, 0);
 }
 
 static void format_duration(double seconds, char *buffer, size_t size)

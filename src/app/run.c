@@ -74,6 +74,8 @@ static void apply_overrides(job *j)
         rs->aa_jitter = o->aa_jitter;
     if (o->has_quickscan)
         rs->quickscan = o->quickscan;
+    if (o->has_weight_cutoff)
+        rs->weight_cutoff = o->weight_cutoff;
     j->display_mode = o->has_display ? o->display : j->scene->globals.display;
 }
 
@@ -212,6 +214,7 @@ static int resume_rows(run_state *st, rl_error *err, int *complete)
     }
     image_reader_close(reader);
     st->rows_done = rows;
+    st->first_row = rows;
     return 0;
 }
 
@@ -230,6 +233,8 @@ static int render_rows(run_state *st, rl_error *err)
             st->display_kind->show_row(st->display, y - j->row_begin, st->row);
         st->rows_done++;
         progress_update(&st->progress, st->rows_done);
+        if (j->opts->interrupt_after > 0 && y + 1 - (j->row_begin + st->first_row) == j->opts->interrupt_after)
+            raise(SIGINT); /* the test hook: as if ctrl-c came during the next row */
     }
     return 0;
 }

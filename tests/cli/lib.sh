@@ -48,3 +48,16 @@ finish() {
   echo "all checks passed"
   exit 0
 }
+
+# ppm_pixels FILE: the pixel bytes of a conventional P6 file (header skipped).
+ppm_pixels() {
+  header=$(head -c 64 "$1" | tr '\n' ' ' | awk '{print $1" "$2" "$3" "$4}')
+  set -- "$1" $header
+  skip=$(printf 'P6\n%s %s\n%s\n' "$3" "$4" "$5" | wc -c)
+  tail -c +$((skip + 1)) "$1"
+}
+
+# to_ppm IN OUT: any image RayLab reads, as a conventional P6 file.
+to_ppm() {
+  "$RAYLAB_TOOLS_DIR/rl-convert" "$1" "$2" ppm >/dev/null 2>&1
+}

@@ -1,0 +1,65 @@
+# 3.2 and issue 6: ctrl-c keeps exactly the rows finished, as a valid image
+# in every format; -c finishes it byte for byte as an uninterrupted render;
+# a second ctrl-c leaves an earlier image untouched.
+. "$(dirname "$0")/lib.sh"
+cd "$work"
+scene="$scenes/doc/4.10-lights.rl"
+formats="iff tga ppm"
+"$RAYLAB" -i"$scene" -opng-probe.png -fpng -w2 -h2 --quiet >/dev/null 2>&1 && formats="$formats png"
+for f in $formats; do
+  expect_status 0 "$RAYLAB" -i"$scene" -ofull.$f -w64 -h48 -ar2 --quiet
+  to_ppm full.$f full.ppm || fail "$f: cannot read full.$f back"
+  for n in 1 17 47; do
+    rm -f part.$f
+    expect_status 130 "$RAYLAB" -i"$scene" -opart.$f -w64 -h48 -ar2 --quiet --interrupt-after=$n
+    expect_stderr "interrupted: kept $n of 48 rows in part.$f"
+    to_ppm part.$f part.ppm || { fail "$f: the interrupted file ($n rows) is not readable"; continue; }
+    [ "$(sed -n 2p part.ppm)" = "64 $n" ] || fail "$f: interrupted file is $(sed -n 2p part.ppm), expected 64 $n"
+    ppm_pixels part.ppm >got.raw
+    ppm_pixels full.ppm | head -c $((64 * 3 * n)) >want.raw
+    cmp -s got.raw want.raw || fail "$f: the $n kept rows differ from the full render's first rows"
+    # -c continues it into the same file, byte-identical to the full render
+    expect_status 0 "$RAYLAB" -i"$scene" -opart.$f -w64 -h48 -ar2 --quiet -c
+    cmp -s part.$f full.$f || fail "$f: resumed after $n rows, the file differs from an uninterrupted render"
+  done
+  # -c on a complete file changes nothing
+  cp full.$f copy.$f
+  expect_status 0 "$RAYLAB" -i"$scene" -ocopy.$f -w64 -h48 -ar2 --quiet -c
+  expect_stderr "already complete"
+  cmp -s copy.$f full.$f || fail "$f: -c rewrote a complete file"
+  # -c refuses a file of another width
+  expect_status 1 "$RAYLAB" -i"$scene" -ocopy.$f -w32 -h48 -ar2 --quiet -c
+  expect_stderr "cannot continue"
+  cmp -s copy.$f full.$f || fail "$f: a refused -c touched the file"
+done
+[ "$(ls -A | grep -c raylab-)" = 0 ] || fail "temporary files left: $(ls -A | grep raylab-)"
+
+# A real ctrl-c during a slow render: the rows finished so far are kept.
+slow="$scenes/doc/4.10-lights.rl"
+"$RAYLAB" -i"$slow" -oslow.tga -w400 -h300 -ar4 -at0 --progress 2>slow.err &
+pid=$!
+i=0
+while ! grep -q 'row [1-9]' slow.err 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+kill -INT $pid
+wait $pid
+status=$?
+[ "$status" = 130 ] || fail "ctrl-c: exit status $status, expected 130"
+grep -q "interrupted: kept [1-9][0-9]* of 300 rows" slow.err || fail "ctrl-c: no 'kept N rows' message: $(tail -c 300 slow.err)"
+to_ppm slow.tga slow.ppm || fail "ctrl-c: slow.tga is not readable"
+
+# A second ctrl-c exits at once and leaves the earlier image as it was.
+printf 'earlier image\n' >keep.tga
+cp keep.tga keep.orig
+"$RAYLAB" -i"$RAYLAB_SOURCE_DIR/tests/cli/slow.rl" -okeep.tga -w400 -h300 -ar4 -at0 --progress 2>keep.err &
+pid=$!
+i=0
+while ! grep -q 'row 0' keep.err 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+kill -INT $pid
+sleep 0.1
+kill -INT $pid 2>/dev/null
+wait $pid
+status=$?
+[ "$status" = 130 ] || fail "second ctrl-c: exit status $status, expected 130"
+cmp -s keep.tga keep.orig || fail "second ctrl-c: the earlier image changed"
+[ "$(ls -A | grep -c raylab-)" = 0 ] || fail "second ctrl-c left a temporary file: $(ls -A | grep raylab-)"
+finish
