@@ -35,10 +35,19 @@ typedef struct warp {
 
 void warp_init(warp *w);
 void warp_free(warp *w);
-int warp_copy(warp *dst, const warp *src); /* 0 on success */
+/* dst is taken as uninitialised (not freed first). 0 on success; on
+ * failure dst is left empty. */
+int warp_copy(warp *dst, const warp *src);
 void warp_clear(warp *w);                  /* 4.6.6 none */
+/* Each returns 0, or -1 when out of memory or an argument is invalid
+ * (whirl radius <= 0, twist height 0, or a non-finite value); the parser
+ * checks the arguments first so that it can say which one is wrong. An
+ * identity affine step adds nothing. */
 int warp_append_affine(warp *w, const xform *step);
+/* 4.6.4: the texture turns about +z by 2 pi intensity (1 - r/radius)^2 at
+ * distance r < radius from the z axis, not at all beyond. */
 int warp_append_whirl(warp *w, double radius, double intensity);
+/* 4.6.5: the texture turns about +z by 2 pi z / height. */
 int warp_append_twist(warp *w, double height);
 /* Takes a point from the space the texture lives in to the texture's own
  * space: applies the inverse of every step, last step first. */
@@ -56,10 +65,17 @@ typedef struct colormap {
     int count;
 } colormap;
 
-/* Linear interpolation between the entries around index (clamped to 0..1). */
+/* Linear interpolation between the entries around index (clamped to 0..1;
+ * NaN counts as 0). At equal positions (a hard step) the later entry wins.
+ * Before the first entry: its colour; after the last: the last colour; an
+ * empty map: black. */
 rgb colormap_lookup(const colormap *map, double index);
+/* Replaces the entries with a copy of `count` entries (ascending positions,
+ * the caller checks). 0 on success; on failure the map is unchanged. */
+int colormap_set(colormap *map, const colormap_entry *entries, int count);
 /* 4.4.2: `color c` makes the two-entry map c at 0, black at 1. */
 int colormap_set_single(colormap *map, rgb color);
+/* dst is taken as uninitialised. 0 on success; on failure dst is empty. */
 int colormap_copy(colormap *dst, const colormap *src);
 void colormap_free(colormap *map);
 
@@ -90,9 +106,11 @@ int pattern_from_name(const char *name, pattern_kind *kind);
 
 /* ---- noise and turbulence (4.4.12) ---- */
 
-/* Smooth deterministic solid noise in [-1, 1]. */
+/* Smooth deterministic solid noise in [-1, 1], 0 at every integer point
+ * (improved Perlin noise on a hashed lattice; docs/textures.md). */
 double noise3(vec3 p);
-/* The point displaced by turbulence of the given intensity (0: unchanged). */
+/* The point displaced by turbulence of the given intensity (0: unchanged,
+ * and no noise is evaluated): p + intensity * six octaves of vector noise. */
 vec3 turbulence_displace(vec3 p, double intensity);
 
 /* ---- image maps (4.4.11) ---- */
@@ -115,6 +133,12 @@ typedef struct image_map {
 /* The image colour at a point in the image's space. Returns 0 (and leaves
  * *out alone) when the point falls outside the image under notile. */
 int image_map_lookup(const image_map *map, vec3 p, rgb *out);
+/* No image, planar, tile, nointerpolate, no transforms. */
+void image_map_init(image_map *map);
+/* dst is taken as uninitialised; the raster stays shared. 0 on success. */
+int image_map_copy(image_map *dst, const image_map *src);
+/* Frees the map's transforms, never the raster (the scene owns it). */
+void image_map_free(image_map *map);
 
 /* ---- textures ---- */
 
@@ -125,15 +149,18 @@ typedef struct texture {
     rgb reflect, filter;
     double diffuse, ambient, phong, phongsize, ior, turbulence;
     warp warp;        /* transform: inside the texture */
-    image_map *image; /* NULL when the texture has no image section */
+    image_map *image; /* NULL when the texture has no image section; owned
+                         (malloc'd), freed by texture_free */
 } texture;
 
 /* The hard-coded defaults of 4.4: colour 1 0.3 0 (to black), pattern none,
  * reflect and filter 0, diffuse 0.8, ambient 0.2, phong 0.3, phongsize 10,
  * ior 1, turbulence 0, no transform, no image. Returns 0 on success. */
 int texture_init_default(texture *t);
-/* Deep copy (the image raster stays shared). */
+/* Deep copy (the image raster stays shared). dst is taken as
+ * uninitialised. 0 on success; on failure dst holds nothing to free. */
 int texture_copy(texture *dst, const texture *src);
+/* Frees what the texture owns (not the struct itself, not the raster). */
 void texture_free(texture *t);
 
 /* The surface colour at a point given in the frame the texture was declared
