@@ -41,9 +41,14 @@ endif()
 
 get_property(test_sources GLOBAL PROPERTY RAYLAB_TEST_SOURCES)
 get_property(test_suites GLOBAL PROPERTY RAYLAB_TEST_SUITES)
+get_property(auto_suites GLOBAL PROPERTY RAYLAB_TEST_AUTO_SUITES)
 set(suite_list "")
 foreach(suite ${test_suites})
-  string(APPEND suite_list "RAYLAB_SUITE(${suite})\n")
+  if(suite IN_LIST auto_suites)
+    string(APPEND suite_list "RAYLAB_SUITE(${suite}, 1)\n")
+  else()
+    string(APPEND suite_list "RAYLAB_SUITE(${suite}, 0)\n")
+  endif()
 endforeach()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/suites.inc.new "${suite_list}")
 execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different
@@ -58,7 +63,6 @@ target_compile_definitions(raylab_tests PRIVATE
   RAYLAB_BUILD_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(raylab_tests PRIVATE raylab_core PkgConfig::CHECK)
 
-get_property(auto_suites GLOBAL PROPERTY RAYLAB_TEST_AUTO_SUITES)
 foreach(suite ${auto_suites})
   add_test(NAME unit.${suite} COMMAND raylab_tests ${suite})
   set_tests_properties(unit.${suite} PROPERTIES ENVIRONMENT "${RAYLAB_TEST_ENV}")

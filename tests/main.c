@@ -4,27 +4,28 @@
 #include <stdio.h>
 #include <string.h>
 
-#define RAYLAB_SUITE(name) Suite *suite_##name(void);
+#define RAYLAB_SUITE(name, automatic) Suite *suite_##name(void);
 #include "suites.inc"
 #undef RAYLAB_SUITE
 
 typedef struct suite_entry {
     const char *name;
     Suite *(*make)(void);
+    int automatic; /* run when no suite is named (the others need a wrapper) */
 } suite_entry;
 
 static const suite_entry all_suites[] = {
-#define RAYLAB_SUITE(name) {#name, suite_##name},
+#define RAYLAB_SUITE(name, automatic) {#name, suite_##name, automatic},
 #include "suites.inc"
 #undef RAYLAB_SUITE
-    {NULL, NULL}};
+    {NULL, NULL, 0}};
 
 int main(int argc, char **argv)
 {
     SRunner *runner = NULL;
     int i, failed, matched = 0;
     for (i = 0; all_suites[i].name; i++) {
-        if (argc > 1 && strcmp(argv[1], all_suites[i].name) != 0)
+        if (argc > 1 ? strcmp(argv[1], all_suites[i].name) != 0 : !all_suites[i].automatic)
             continue;
         matched++;
         if (!runner)
