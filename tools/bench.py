@@ -1,0 +1,251 @@
+#!/usr/bin/env python3
+"""RayLab's speed/accuracy benchmark (docs/performance.md). Not a test.
+
+    tools/bench.py [--build DIR] [--out DIR] [--only aa,soft,recdepth,pov] [--write-docs]
+
+Renders the scenes of scenes/bench/ (and the 80 000-triangle mesh that
+tools/gen-mesh makes) and prints Markdown tables:
+
+  aa        anti-aliasing levels 0-4 x thresholds 0, 0.1, 0.3, 0.6: rays per
+            pixel, CPU seconds, and the error against an exhaustive level-4
+            reference (threshold 0): PSNR and the largest channel error
+  soft      soft-light softness 0-6 on scenes/bench/soft.rl, against softness 12
+  recdepth  recursion depth on scenes/bench/spheres.rl, against depth 30
+  pov       where POV-Ray 3.7 is installed: each scene translated by
+            tools/rl2pov.py and rendered single-threaded (+WT1), our CPU time
+            over POV-Ray's; and, at level 3 / threshold 0.3 against POV-Ray's
+            method 2 (+AM2 +A0.3 +R4), rays per pixel and error of each
+            against its own exhaustive reference
+
+CPU time is the user + system time of the whole process (parsing included),
+from getrusage of the child. --write-docs replaces the tables between the
+<!-- bench:NAME --> markers of docs/performance.md.
+"""
+import argparse
+import json
+import math
+import os
+import re
+import resource
+import shutil
+import subprocess
+import sys
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENES = ["spheres", "objects", "mesh", "soft", "aa"]
+DESCRIPTIONS = {
+    "spheres": "reflective sphere grid",
+    "objects": "2 500 objects",
+    "mesh": "80 000-triangle mesh",
+    "soft": "soft shadows",
+    "aa": "anti-aliased render",
+}
+
+
+def read_ppm(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    fields = []
+    i = 0
+    while len(fields) < 4:
+        while data[i:i + 1].isspace():
+            i += 1
+        if data[i:i + 1] == b"#":
+            while data[i:i + 1] != b"\n":
+                i += 1
+            continue
+        j = i
+        while not data[j:j + 1].isspace():
+            j += 1
+        fields.append(data[i:j])
+        i = j
+    width, height = int(fields[1]), int(fields[2])
+    return width, height, data[i + 1:i + 1 + width * height * 3]
+
+
+def compare(a, b):
+    """PSNR in dB and the largest channel difference in levels."""
+    wa, ha, pa = read_ppm(a)
+    wb, hb, pb = read_ppm(b)
+    if (wa, ha) != (wb, hb):
+        raise SystemExit("bench: %s and %s differ in size" % (a, b))
+    largest = 0
+    total = 0
+    for x, y in zip(pa, pb):
+        d = x - y
+        if d < 0:
+            d = -d
+        if d > largest:
+            largest = d
+        total += d * d
+    mse = total / len(pa)
+    psnr = float("inf") if mse == 0 else 10 * math.log10(255 * 255 / mse)
+    return psnr, largest
+
+
+def run_timed(command, cwd=None):
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    done = subprocess.run(command, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if done.returncode != 0:
+        raise SystemExit("bench: %s failed:\n%s" % (" ".join(command), done.stderr.decode(errors="replace")))
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return cpu, done
+
+
+class Bench:
+    def __init__(self, args):
+        self.raylab = os.path.join(os.path.abspath(args.build), "src", "raylab")
+        if not os.access(self.raylab, os.X_OK):
+            raise SystemExit("bench: no %s: build first" % self.raylab)
+        self.out = os.path.abspath(args.out)
+        os.makedirs(self.out, exist_ok=True)
+        self.scene_paths = {}
+        for name in SCENES:
+            if name == "mesh":
+                path = os.path.join(self.out, "mesh.rl")
+                if not os.path.exists(path):
+                    with open(path, "w") as f:
+                        subprocess.run([sys.executable, os.path.join(TOP, "tools", "gen-mesh"), "200"], stdout=f,
+                                       check=True)
+                self.scene_paths[name] = path
+            else:
+                self.scene_paths[name] = os.path.join(TOP, "scenes", "bench", name + ".rl")
+
+    def render(self, scene, tag, flags):
+        """Renders with raylab; returns (cpu seconds, stats dict, image path)."""
+        image = os.path.join(self.out, "%s-%s.ppm" % (scene, tag))
+        stats = os.path.join(self.out, "%s-%s.json" % (scene, tag))
+        command = [self.raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm", "--quiet",
+                   "--stats=" + stats] + flags
+        cpu, _ = run_timed(command)
+        with open(stats) as f:
+            return cpu, json.load(f), image
+
+    # ---- anti-aliasing ----
+    def aa(self):
+        lines = ["| scene | level | threshold | rays/pixel | CPU s | PSNR dB | largest error |",
+                 "| --- | --- | --- | --- | --- | --- | --- |"]
+        for scene in SCENES:
+            _, _, reference = self.render(scene, "aa-ref", ["-ar4", "-at0"])
+            for level in range(5):
+                for threshold in (0.0, 0.1, 0.3, 0.6):
+                    if level <= 1 and threshold != 0.3:
+                        continue  # the threshold has no effect at levels 0 and 1
+                    cpu, stats, image = self.render(scene, "aa-%d-%g" % (level, threshold),
+                                                    ["-ar%d" % level, "-at%g" % threshold])
+                    psnr, largest = compare(reference, image)
+                    lines.append("| %s | %d | %s | %.2f | %.2f | %s | %d |" % (
+                        scene, level, "-" if level <= 1 else "%g" % threshold, stats["rays_per_pixel"], cpu,
+                        "inf" if psnr == float("inf") else "%.1f" % psnr, largest))
+        return "\n".join(lines)
+
+    # ---- soft lights ----
+    def soft(self):
+        source = open(self.scene_paths["soft"]).read()
+        lines = ["| softness | shadow rays/pixel | CPU s | PSNR dB | largest error |", "| --- | --- | --- | --- | --- |"]
+        results = {}
+        for softness in [12] + list(range(7)):
+            path = os.path.join(self.out, "soft-%d.rl" % softness)
+            with open(path, "w") as f:
+                f.write(re.sub(r"softness \d+", "softness %d" % softness, source))
+            self.scene_paths["soft-%d" % softness] = path
+            results[softness] = self.render("soft-%d" % softness, "s", [])
+        reference = results[12][2]
+        for softness in range(7):
+            cpu, stats, image = results[softness]
+            psnr, largest = compare(reference, image)
+            lines.append("| %d | %.2f | %.2f | %.1f | %d |" % (
+                softness, stats["shadow_rays"] / stats["pixels"], cpu, psnr, largest))
+        return "\n".join(lines)
+
+    # ---- recursion depth ----
+    def recdepth(self):
+        lines = ["| recdepth | rays/pixel (all kinds) | CPU s | PSNR dB | largest error |",
+                 "| --- | --- | --- | --- | --- |"]
+        _, _, reference = self.render("spheres", "r30", ["-r30"])
+        for depth in (1, 2, 3, 4, 5, 6, 8, 10, 15):
+            cpu, stats, image = self.render("spheres", "r%d" % depth, ["-r%d" % depth])
+            psnr, largest = compare(reference, image)
+            lines.append("| %d | %.2f | %.2f | %s | %d |" % (
+                depth, stats["total_rays"] / stats["pixels"], cpu,
+                "inf" if psnr == float("inf") else "%.1f" % psnr, largest))
+        return "\n".join(lines)
+
+    # ---- POV-Ray ----
+    def pov_render(self, scene, tag, flags):
+        pov = os.path.join(self.out, scene + ".pov")
+        if not os.path.exists(pov):
+            with open(pov, "w") as f:
+                subprocess.run([sys.executable, os.path.join(TOP, "tools", "rl2pov.py"), self.scene_paths[scene]],
+                               stdout=f, check=True)
+        image = os.path.join(self.out, "%s-pov-%s.ppm" % (scene, tag))
+        command = ["povray", "+I" + pov, "+O" + image, "+W320", "+H240", "+FP", "-D", "+WT1",
+                   "File_Gamma=1.0", "-V"] + flags
+        cpu, done = run_timed(command, cwd=self.out)
+        text = done.stderr.decode(errors="replace")
+        match = re.search(r"Pixels:\s+(\d+)\s+Samples:\s+(\d+)", text)
+        samples_per_pixel = int(match.group(2)) / int(match.group(1)) if match else float("nan")
+        return cpu, samples_per_pixel, image
+
+    def pov(self):
+        if not shutil.which("povray"):
+            return "POV-Ray is not installed (apt-get install povray): no comparison."
+        version = subprocess.run(["povray", "--version"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        lines = ["POV-Ray: %s" % version.stdout.decode(errors="replace").splitlines()[0].strip(), "",
+                 "| scene | our CPU s | POV-Ray CPU s | ours / POV-Ray |", "| --- | --- | --- | --- |"]
+        for scene in SCENES:
+            flags = ["-ar3", "-at0.3"] if scene == "aa" else []
+            pov_flags = ["+AM2", "+A0.3", "+R4"] if scene == "aa" else ["-A"]
+            ours = min(self.render(scene, "pov-match", flags)[0] for _ in range(3))
+            theirs = min(self.pov_render(scene, "plain", pov_flags)[0] for _ in range(3))
+            lines.append("| %s (%s) | %.3f | %.3f | %.2f |" % (scene, DESCRIPTIONS[scene], ours, theirs,
+                                                               ours / theirs))
+        lines += ["", "Anti-aliasing at level 3 / threshold 0.3 against POV-Ray's method 2 (+AM2 +A0.3 +R4), each "
+                      "compared with its own exhaustive reference (ours: -ar4 -at0; POV-Ray: +AM2 +A0.0 +R5):", "",
+                  "| scene | our rays/pixel | our PSNR dB | POV-Ray samples/pixel | POV-Ray PSNR dB |",
+                  "| --- | --- | --- | --- | --- |"]
+        for scene in SCENES:
+            _, stats, image = self.render(scene, "aa3", ["-ar3", "-at0.3"])
+            _, _, reference = self.render(scene, "aa-ref", ["-ar4", "-at0"])
+            our_psnr, _ = compare(reference, image)
+            _, spp, pov_image = self.pov_render(scene, "am2", ["+AM2", "+A0.3", "+R4"])
+            _, _, pov_reference = self.pov_render(scene, "am2-ref", ["+AM2", "+A0.0", "+R5"])
+            pov_psnr, _ = compare(pov_reference, pov_image)
+            lines.append("| %s | %.2f | %.1f | %.2f | %.1f |" % (scene, stats["rays_per_pixel"], our_psnr, spp,
+                                                                  pov_psnr))
+        return "\n".join(lines)
+
+
+def write_docs(sections):
+    path = os.path.join(TOP, "docs", "performance.md")
+    text = open(path).read()
+    for name, table in sections.items():
+        begin, end = "<!-- bench:%s -->" % name, "<!-- /bench:%s -->" % name
+        if begin in text and end in text:
+            head, rest = text.split(begin, 1)
+            _, tail = rest.split(end, 1)
+            text = head + begin + "\n" + table + "\n" + end + tail
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--build", default=os.path.join(TOP, "build"))
+    parser.add_argument("--out", default=os.path.join(TOP, "build", "bench"))
+    parser.add_argument("--only", default="aa,soft,recdepth,pov")
+    parser.add_argument("--write-docs", action="store_true")
+    args = parser.parse_args()
+    bench = Bench(args)
+    sections = {}
+    for name in args.only.split(","):
+        table = getattr(bench, name)()
+        sections[name] = table
+        print("## %s\n\n%s\n" % (name, table), flush=True)
+    if args.write_docs:
+        write_docs(sections)
+
+
+if __name__ == "__main__":
+    main()
