@@ -1,0 +1,118 @@
+# The image tools: rl-imgdiff's line, exit codes and difference picture;
+# rl-join's strips, refusals and temporary file; rl-convert's errors.
+. "$RAYLAB_SOURCE_DIR/tests/image/image_lib.sh"
+need pamcut
+
+# set_sample FILE OFFSET VALUE: overwrites one byte (VALUE in decimal).
+set_sample() {
+    printf "\\$(printf '%03o' "$3")" | dd of="$1" bs=1 seek="$2" conv=notrunc 2>/dev/null
+}
+sample_at() {
+    od -A n -t u1 -j "$2" -N 1 "$1" | tr -d ' '
+}
+expect_exit() {
+    want=$1
+    shift
+    "$@" >out.txt 2>err.txt
+    got=$?
+    [ "$got" = "$want" ] || fail "'$*' exited $got, expected $want: $(cat out.txt err.txt)"
+}
+expect_line() {
+    [ "$(cat "$1")" = "$2" ] || fail "output '$(cat "$1")', expected '$2'"
+}
+
+"$PATTERN" a.ppm 37 11
+# ---- rl-imgdiff ----
+expect_exit 0 "$TOOLS/rl-imgdiff" a.ppm a.ppm
+expect_line out.txt "37x11: largest difference 0, 0 pixels (0.0000%) differ by more than 1, PSNR inf dB: within tolerance"
+
+# The header is 13 bytes ("P6\n37 11\n255\n"); pixel (5, 2) green is byte
+# 13 + (2 * 37 + 5) * 3 + 1. 
+offset=$((13 + (2 * 37 + 5) * 3 + 1))
+old=$(sample_at a.ppm $offset)
+cp a.ppm one.ppm
+if [ "$old" -ge 128 ]; then new=$((old - 1)); else new=$((old + 1)); fi
+set_sample one.ppm $offset $new
+expect_exit 0 "$TOOLS/rl-imgdiff" a.ppm one.ppm
+expect_line out.txt "37x11: largest difference 1, 0 pixels (0.0000%) differ by more than 1, PSNR 79.00 dB: within tolerance"
+
+cp a.ppm two.ppm
+if [ "$old" -ge 128 ]; then new=$((old - 2)); else new=$((old + 2)); fi
+set_sample two.ppm $offset $new
+# 1 pixel of 407 is 0.2457 %, over the default 0.1 %.
+expect_exit 1 "$TOOLS/rl-imgdiff" a.ppm two.ppm
+expect_line out.txt "37x11: largest difference 2, 1 pixels (0.2457%) differ by more than 1, PSNR 72.98 dB: DIFFERENT"
+expect_exit 0 "$TOOLS/rl-imgdiff" a.ppm two.ppm --max-fraction 0.003
+expect_exit 0 "$TOOLS/rl-imgdiff" --max-level 2 a.ppm two.ppm
+expect_exit 1 "$TOOLS/rl-imgdiff" a.ppm one.ppm --max-level 0 --max-fraction 0
+
+# Formats do not matter, only pixels.
+"$TOOLS/rl-convert" a.ppm a.iff || fail "rl-convert to IFF"
+"$TOOLS/rl-convert" two.ppm two.tga || fail "rl-convert to TGA"
+expect_exit 1 "$TOOLS/rl-imgdiff" a.iff two.tga
+expect_line out.txt "37x11: largest difference 2, 1 pixels (0.2457%) differ by more than 1, PSNR 72.98 dB: DIFFERENT"
+
+# The difference picture: |a - b| x 8, here one sample of 16, the rest 0;
+# written even within tolerance.
+expect_exit 0 "$TOOLS/rl-imgdiff" a.ppm two.ppm --diff d.ppm --max-level 5
+[ "$(head -c 13 d.ppm)" = "$(printf 'P6\n37 11\n255')" ] || fail "difference picture header"
+[ "$(sample_at d.ppm $offset)" = 16 ] || fail "difference picture: sample is $(sample_at d.ppm $offset), expected 16"
+[ "$(tail -c +14 d.ppm | od -A n -t u1 -v | tr -s ' ' '\n' | grep -c '^[1-9]')" = 1 ] ||
+    fail "difference picture: more than one non-zero sample"
+expect_exit 1 "$TOOLS/rl-imgdiff" a.ppm two.ppm --diff d.tga
+[ "$(od -A n -t u1 -j 2 -N 1 d.tga | tr -d ' ')" = 2 ] || fail "--diff d.tga did not write a TGA"
+
+"$PATTERN" small.ppm 37 10
+expect_exit 1 "$TOOLS/rl-imgdiff" a.ppm small.ppm
+expect_line out.txt "a.ppm is 37x11 but small.ppm is 37x10: DIFFERENT sizes"
+expect_exit 2 "$TOOLS/rl-imgdiff" a.ppm missing.ppm
+expect_line err.txt "missing.ppm: error: cannot open the image: No such file or directory"
+printf 'P6 4 4 255\nabc' >short.ppm
+expect_exit 2 "$TOOLS/rl-imgdiff" short.ppm a.ppm
+expect_line err.txt "short.ppm: error: the file is truncated: a 4x4 PPM image needs 48 bytes of pixels, the file holds 3 (enough for 0 of the 4 rows)"
+expect_exit 2 "$TOOLS/rl-imgdiff" a.ppm
+expect_exit 2 "$TOOLS/rl-imgdiff" a.ppm a.ppm --max-level x
+expect_exit 2 "$TOOLS/rl-imgdiff" a.ppm a.ppm --max-fraction 2
+expect_exit 2 "$TOOLS/rl-imgdiff" a.ppm a.ppm --frobnicate
+expect_exit 2 "$TOOLS/rl-imgdiff" a.ppm a.ppm a.ppm
+
+# ---- rl-join ----
+pamcut -top 0 -height 4 a.ppm >s1.ppm
+pamcut -top 4 -height 1 a.ppm >s2.ppm
+pamcut -top 5 -height 6 a.ppm >s3.ppm
+for f in s1 s2 s3 a; do "$TOOLS/rl-convert" $f.ppm $f.tga || fail "rl-convert $f"; done
+expect_exit 0 "$TOOLS/rl-join" joined.tga s1.tga s2.tga s3.tga
+same_bytes a.tga joined.tga "three TGA strips joined"
+expect_exit 0 "$TOOLS/rl-join" joined.out s1.tga s2.tga s3.tga
+same_bytes a.tga joined.out "strips joined into their own format"
+expect_exit 0 "$TOOLS/rl-join" joined.ppm s1.tga s2.tga s3.tga
+same_bytes a.ppm joined.ppm "TGA strips joined into a PPM"
+expect_exit 0 "$TOOLS/rl-join" joined.iff s1.ppm s2.ppm s3.ppm
+same_pixels a.ppm joined.iff "PPM strips joined into an IFF"
+[ "$(ls -l joined.ppm | cut -c 1-10)" != "-rw-------" ] || fail "the joined file kept mkstemp's private mode"
+
+"$PATTERN" wide.ppm 38 2
+"$TOOLS/rl-convert" wide.ppm wide.tga
+cp a.tga keep.tga
+expect_exit 2 "$TOOLS/rl-join" keep.tga s1.tga wide.tga
+expect_line err.txt "wide.tga: error: this strip is 38 pixels wide but s1.tga is 37: strips must all have the same width"
+same_bytes a.tga keep.tga "a refused join left its output alone"
+expect_exit 2 "$TOOLS/rl-join" mixed.tga s1.tga s2.ppm
+expect_line err.txt "s2.ppm: error: this strip is a ppm file but s1.tga is tga: strips must all be in the same format"
+[ ! -e mixed.tga ] || fail "a refused join created its output"
+head -c 100 s3.tga >cut.tga
+expect_exit 2 "$TOOLS/rl-join" broken.tga s1.tga cut.tga
+[ ! -e broken.tga ] || fail "a failed join created its output"
+[ -z "$(ls | grep 'XXXXXX\|\.tga\.')" ] || fail "temporary files left: $(ls)"
+expect_exit 2 "$TOOLS/rl-join" only.tga
+
+# ---- rl-convert ----
+expect_exit 2 "$TOOLS/rl-convert" a.ppm out.gif
+expect_line err.txt "out.gif: error: cannot tell the output format from the name: use .iff, .tga, .ppm or .png, or name the format"
+expect_exit 2 "$TOOLS/rl-convert" a.ppm out.img gif
+expect_line err.txt "out.img: error: 'gif' is not an image format (iff, tga, ppm or png)"
+expect_exit 0 "$TOOLS/rl-convert" a.ppm out.img tga
+same_bytes a.tga out.img "rl-convert with a format name"
+expect_exit 2 "$TOOLS/rl-convert" a.ppm
+[ -z "$(ls | grep 'XXXXXX\|\.img\.\|\.gif')" ] || fail "temporary files left: $(ls)"
+echo "tools_image: all checks pass"

@@ -1,0 +1,35 @@
+# libFuzzer harnesses, only with -DRAYLAB_FUZZ=ON and clang:
+#   CC=clang cmake -S . -B build-fuzz -DRAYLAB_FUZZ=ON && cmake --build build-fuzz --target rl-fuzz-image
+#   build-fuzz/tools/rl-fuzz-image -max_total_time=120 -max_len=4096 CORPUS_DIR
+# The image sources (published by src/image/CMakeLists.txt) are compiled a
+# second time into raylab_image_fuzz with the fuzzer's instrumentation, so
+# the coverage it steers by reaches inside the readers.
+if(NOT RAYLAB_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+  message(WARNING "RAYLAB_FUZZ needs clang (configure with CC=clang): the fuzz harnesses are not built")
+  return()
+endif()
+
+set(raylab_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+get_property(raylab_image_sources GLOBAL PROPERTY RAYLAB_IMAGE_SOURCES)
+add_library(raylab_image_fuzz STATIC ${raylab_image_sources} ${PROJECT_SOURCE_DIR}/src/util/error.c)
+target_include_directories(raylab_image_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                             PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(raylab_image_fuzz PRIVATE -Wall -Wextra -pedantic -ffp-contract=off ${raylab_fuzz_flags})
+target_compile_definitions(raylab_image_fuzz PRIVATE _POSIX_C_SOURCE=200809L)
+get_property(raylab_image_have_png GLOBAL PROPERTY RAYLAB_IMAGE_HAVE_PNG)
+if(raylab_image_have_png)
+  target_compile_definitions(raylab_image_fuzz PRIVATE RAYLAB_HAVE_PNG=1)
+  target_link_libraries(raylab_image_fuzz PUBLIC PNG::PNG)
+endif()
+
+add_executable(rl-fuzz-image ${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz_image.c)
+target_compile_options(rl-fuzz-image PRIVATE -Wall -Wextra -pedantic -fsanitize=fuzzer,address,undefined
+                                             -fno-sanitize-recover=all -g)
+target_compile_definitions(rl-fuzz-image PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_options(rl-fuzz-image PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(rl-fuzz-image PRIVATE raylab_image_fuzz)
+set_target_properties(rl-fuzz-image PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
