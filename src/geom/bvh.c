@@ -1,4 +1,457 @@
-/* Placeholder: implemented by its owner. */
-#include "geom/world.h"
+/* The bounding volume hierarchy of bvh.h: binned SAH construction (Wald
+ * 2007) and near-child-first traversal with a robust slab test (Ize 2013). */
+#include "geom/bvh.h"
 
-typedef int placeholder_bvh;
+#include <limits.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Wald 2007 finds 16 bins nearly as good as a full sweep. */
+#define BVH_BINS 16
+
+typedef struct build_state {
+    const bbox *boxes;
+    int *order;
+    bvh_node *nodes; /* grown on demand: leaves of several items need far fewer than 2n - 1 */
+    int node_count, node_capacity, item_count;
+    int depth;
+    int out_of_memory;
+    const bvh_build_options *options;
+} build_state;
+
+typedef struct split {
+    int axis;     /* -1: no split found */
+    int bin;      /* items in bins below go left */
+    double cost;  /* SAH cost of splitting */
+    int use_area; /* measure with surface area (else with extent sums) */
+} split;
+
+/* The range of centroids along each axis, and the bounds of the boxes. */
+typedef struct range_bounds {
+    bbox box, centroids;
+} range_bounds;
+
+/* Union and point inclusion by plain comparisons: the builder's boxes are
+ * finite, and fmin/fmax (whose NaN rules keep them out of line) took a
+ * fifth of the build time. */
+static double smaller(double a, double b) { return b < a ? b : a; }
+static double larger(double a, double b) { return b > a ? b : a; }
+
+static bbox finite_union(bbox a, bbox b)
+{
+    return bbox_make(vec3_make(smaller(a.lo.x, b.lo.x), smaller(a.lo.y, b.lo.y), smaller(a.lo.z, b.lo.z)),
+                     vec3_make(larger(a.hi.x, b.hi.x), larger(a.hi.y, b.hi.y), larger(a.hi.z, b.hi.z)));
+}
+
+static bbox finite_add_point(bbox a, vec3 p) { return finite_union(a, bbox_make(p, p)); }
+
+static vec3 item_centroid(const build_state *st, int item) { return bbox_centre(st->boxes[item]); }
+
+static range_bounds bounds_of_range(const build_state *st, int begin, int end)
+{
+    range_bounds rb;
+    int i;
+    rb.box = bbox_empty();
+    rb.centroids = bbox_empty();
+    for (i = begin; i < end; i++) {
+        int item = st->order[i];
+        rb.box = finite_union(rb.box, st->boxes[item]);
+        rb.centroids = finite_add_point(rb.centroids, item_centroid(st, item));
+    }
+    return rb;
+}
+
+/* The SAH needs a measure of how likely a ray meets a box. Surface area,
+ * except for a node whose box has none (items on a line or a point): then
+ * the sum of extents, which still prefers tight children. */
+static double box_measure(bbox b, int use_area)
+{
+    vec3 d;
+    if (bbox_is_empty(b))
+        return 0.0;
+    if (use_area)
+        return bbox_surface_area(b);
+    d = vec3_sub(b.hi, b.lo);
+    return d.x + d.y + d.z;
+}
+
+/* The bin of a centroid along an axis; the same formula bins and
+ * partitions, so both agree on every item. */
+static int centroid_bin(double c, double lo, double scale)
+{
+    int bin = (int)((c - lo) * scale);
+    if (bin < 0)
+        return 0;
+    return bin >= BVH_BINS ? BVH_BINS - 1 : bin;
+}
+
+static double bin_scale(const bbox *centroids, int axis)
+{
+    double extent = vec3_get(centroids->hi, axis) - vec3_get(centroids->lo, axis);
+    return (double)BVH_BINS / extent;
+}
+
+/* The items of a node sorted into bins along each axis with an extent. */
+typedef struct binning {
+    int active[3];
+    double lo[3], scale[3];
+    bbox box[3][BVH_BINS];
+    int count[3][BVH_BINS];
+} binning;
+
+/* One pass over the items fills the bins of all three axes. */
+static void fill_bins(const build_state *st, int begin, int end, const range_bounds *rb, binning *b)
+{
+    int axis, i;
+    for (axis = 0; axis < 3; axis++) {
+        b->active[axis] = vec3_get(rb->centroids.hi, axis) > vec3_get(rb->centroids.lo, axis);
+        b->lo[axis] = vec3_get(rb->centroids.lo, axis);
+        b->scale[axis] = b->active[axis] ? bin_scale(&rb->centroids, axis) : 0.0;
+        for (i = 0; i < BVH_BINS; i++) {
+            b->box[axis][i] = bbox_empty();
+            b->count[axis][i] = 0;
+        }
+    }
+    for (i = begin; i < end; i++) {
+        int item = st->order[i];
+        bbox box = st->boxes[item];
+        vec3 c = bbox_centre(box);
+        for (axis = 0; axis < 3; axis++) {
+            int bin;
+            if (!b->active[axis])
+                continue;
+            bin = centroid_bin(vec3_get(c, axis), b->lo[axis], b->scale[axis]);
+            b->box[axis][bin] = finite_union(b->box[axis][bin], box);
+            b->count[axis][bin]++;
+        }
+    }
+}
+
+/* The best of the BVH_BINS - 1 planes along one axis (Wald 2007, 4.2):
+ * a sweep from the right, then one from the left. */
+static void best_split_on_axis(const build_state *st, const binning *b, int axis, double node_measure, split *best)
+{
+    bbox right_box[BVH_BINS], left = bbox_empty();
+    int right_count[BVH_BINS], i, left_count = 0;
+    right_box[BVH_BINS - 1] = b->box[axis][BVH_BINS - 1];
+    right_count[BVH_BINS - 1] = b->count[axis][BVH_BINS - 1];
+    for (i = BVH_BINS - 2; i >= 0; i--) {
+        right_box[i] = finite_union(right_box[i + 1], b->box[axis][i]);
+        right_count[i] = right_count[i + 1] + b->count[axis][i];
+    }
+    for (i = 1; i < BVH_BINS; i++) {
+        double cost;
+        left = finite_union(left, b->box[axis][i - 1]);
+        left_count += b->count[axis][i - 1];
+        if (left_count == 0 || right_count[i] == 0)
+            continue;
+        cost = st->options->traversal_cost +
+               st->options->intersection_cost *
+                   (box_measure(left, best->use_area) * left_count +
+                    box_measure(right_box[i], best->use_area) * right_count[i]) /
+                   node_measure;
+        if (best->axis < 0 || cost < best->cost) {
+            best->axis = axis;
+            best->bin = i;
+            best->cost = cost;
+        }
+    }
+}
+
+static split best_sah_split(const build_state *st, int begin, int end, const range_bounds *rb)
+{
+    binning bins;
+    split best;
+    double node_measure;
+    int axis;
+    best.axis = -1;
+    best.bin = 0;
+    best.cost = 0.0;
+    best.use_area = bbox_surface_area(rb->box) > 0.0;
+    node_measure = box_measure(rb->box, best.use_area);
+    if (node_measure == 0.0)
+        return best; /* every item is one point: nothing to separate */
+    fill_bins(st, begin, end, rb, &bins);
+    for (axis = 0; axis < 3; axis++)
+        if (bins.active[axis])
+            best_split_on_axis(st, &bins, axis, node_measure, &best);
+    return best;
+}
+
+/* Moves the items of bins below s->bin to the front; returns the middle. */
+static int partition_by_bin(build_state *st, int begin, int end, const range_bounds *rb, const split *s)
+{
+    double lo = vec3_get(rb->centroids.lo, s->axis), scale = bin_scale(&rb->centroids, s->axis);
+    int i = begin, j = end - 1;
+    while (i <= j) {
+        if (centroid_bin(vec3_get(item_centroid(st, st->order[i]), s->axis), lo, scale) < s->bin) {
+            i++;
+        } else {
+            int swap = st->order[i];
+            st->order[i] = st->order[j];
+            st->order[j] = swap;
+            j--;
+        }
+    }
+    return i;
+}
+
+static double centroid_on(const build_state *st, int position, int axis)
+{
+    return vec3_get(item_centroid(st, st->order[position]), axis);
+}
+
+static void swap_order(build_state *st, int i, int j)
+{
+    int swap = st->order[i];
+    st->order[i] = st->order[j];
+    st->order[j] = swap;
+}
+
+/* Quickselect (Hoare 1961): puts the item whose centroid has rank `middle`
+ * along the axis at `middle`, smaller ones before, larger ones after. The
+ * pivot is the median of three, so sorted input stays fast. */
+static void select_median(build_state *st, int begin, int end, int middle, int axis)
+{
+    int lo = begin, hi = end - 1;
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2, i = lo, j = hi;
+        double a = centroid_on(st, lo, axis), b = centroid_on(st, mid, axis), c = centroid_on(st, hi, axis);
+        double pivot = a < b ? (b < c ? b : (a < c ? c : a)) : (a < c ? a : (b < c ? c : b));
+        while (i <= j) {
+            while (centroid_on(st, i, axis) < pivot)
+                i++;
+            while (centroid_on(st, j, axis) > pivot)
+                j--;
+            if (i <= j)
+                swap_order(st, i++, j--);
+        }
+        if (middle <= j)
+            hi = j;
+        else if (middle >= i)
+            lo = i;
+        else
+            return;
+    }
+}
+
+static int largest_axis(bbox b)
+{
+    vec3 d = vec3_sub(b.hi, b.lo);
+    return d.x >= d.y ? (d.x >= d.z ? 0 : 2) : (d.y >= d.z ? 1 : 2);
+}
+
+static void make_leaf(build_state *st, int node, int begin, int end, bbox box)
+{
+    st->nodes[node].box = box;
+    st->nodes[node].first = begin;
+    st->nodes[node].count = end - begin;
+}
+
+/* Where to split [begin, end), or end when it should be a leaf. */
+static int choose_split(build_state *st, int begin, int end, int depth, const range_bounds *rb)
+{
+    int count = end - begin, max_leaf = st->options->max_leaf_items;
+    split s;
+    if (count <= 1)
+        return end;
+    if (depth < BVH_MEDIAN_DEPTH) {
+        double leaf_cost = st->options->intersection_cost * count;
+        s = best_sah_split(st, begin, end, rb);
+        if (s.axis >= 0 && (s.cost < leaf_cost || count > max_leaf))
+            return partition_by_bin(st, begin, end, rb, &s);
+        if (count <= max_leaf)
+            return end;
+    }
+    if (count <= max_leaf && depth >= BVH_MEDIAN_DEPTH)
+        return end;
+    /* Too many items and no useful plane (they coincide), or too deep:
+     * halve at the median, which bounds the depth. */
+    select_median(st, begin, end, begin + count / 2, largest_axis(rb->centroids));
+    return begin + count / 2;
+}
+
+/* A new node's index, or -1 when the array cannot grow. It grows by half
+ * its size, never beyond 2n - 1 (the most a tree of n items can have). */
+static int new_node(build_state *st)
+{
+    if (st->node_count == st->node_capacity) {
+        int limit = 2 * st->item_count - 1, capacity = st->node_capacity + st->node_capacity / 2 + 16;
+        bvh_node *grown;
+        if (capacity > limit)
+            capacity = limit;
+        grown = capacity > st->node_count ? realloc(st->nodes, (size_t)capacity * sizeof *st->nodes) : NULL;
+        if (!grown) {
+            st->out_of_memory = 1;
+            return -1;
+        }
+        st->nodes = grown;
+        st->node_capacity = capacity;
+    }
+    return st->node_count++;
+}
+
+static void build_node(build_state *st, int node, int begin, int end, int depth)
+{
+    range_bounds rb = bounds_of_range(st, begin, end);
+    int middle = choose_split(st, begin, end, depth, &rb);
+    int left, right;
+    if (depth > st->depth)
+        st->depth = depth;
+    if (middle == end || middle == begin) {
+        make_leaf(st, node, begin, end, rb.box);
+        return;
+    }
+    /* Nodes are reached by index only: the array may move as it grows. */
+    st->nodes[node].box = rb.box;
+    st->nodes[node].count = 0;
+    left = new_node(st); /* always node + 1: depth-first layout */
+    if (left < 0)
+        return;
+    build_node(st, left, begin, middle, depth + 1);
+    right = new_node(st);
+    if (right < 0)
+        return;
+    st->nodes[node].first = right;
+    build_node(st, right, middle, end, depth + 1);
+}
+
+int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_options *options)
+{
+    build_state st;
+    bvh_node *shrunk;
+    int i;
+    memset(out, 0, sizeof *out);
+    if (item_count <= 0)
+        return 0;
+    if (item_count > INT_MAX / 2)
+        return -1;
+    out->order = malloc((size_t)item_count * sizeof *out->order);
+    if (!out->order)
+        return -1;
+    for (i = 0; i < item_count; i++)
+        out->order[i] = i;
+    memset(&st, 0, sizeof st);
+    st.boxes = item_boxes;
+    st.order = out->order;
+    st.options = options;
+    st.item_count = item_count;
+    /* A first guess: leaves of two items on average. */
+    st.node_capacity = item_count;
+    st.nodes = malloc((size_t)st.node_capacity * sizeof *st.nodes);
+    if (!st.nodes || new_node(&st) != 0) {
+        free(st.nodes);
+        bvh_free(out);
+        return -1;
+    }
+    build_node(&st, 0, 0, item_count, 0);
+    if (st.out_of_memory) {
+        free(st.nodes);
+        bvh_free(out);
+        return -1;
+    }
+    shrunk = realloc(st.nodes, (size_t)st.node_count * sizeof *st.nodes);
+    out->nodes = shrunk ? shrunk : st.nodes;
+    out->node_count = st.node_count;
+    out->item_count = item_count;
+    out->depth = st.depth;
+    return 0;
+}
+
+void bvh_free(bvh *b)
+{
+    free(b->nodes);
+    free(b->order);
+    memset(b, 0, sizeof *b);
+}
+
+void bvh_ray_init(bvh_ray *br, const ray *r)
+{
+    double d[3];
+    int axis;
+    d[0] = r->direction.x;
+    d[1] = r->direction.y;
+    d[2] = r->direction.z;
+    br->origin[0] = r->origin.x;
+    br->origin[1] = r->origin.y;
+    br->origin[2] = r->origin.z;
+    for (axis = 0; axis < 3; axis++) {
+        /* 1 / +-0 is +-infinity under IEEE 754; written out so that it
+         * does not depend on the compiler's treatment of division by 0. */
+        if (d[axis] == 0.0)
+            br->inverse[axis] = signbit(d[axis]) ? -INFINITY : INFINITY;
+        else
+            br->inverse[axis] = 1.0 / d[axis];
+        br->negative[axis] = signbit(br->inverse[axis]) != 0;
+    }
+}
+
+int bvh_ray_hits_bbox(const bvh_ray *br, bbox box, double tmin, double tmax, double *entry)
+{
+    double lo[3], hi[3];
+    lo[0] = box.lo.x;
+    lo[1] = box.lo.y;
+    lo[2] = box.lo.z;
+    hi[0] = box.hi.x;
+    hi[1] = box.hi.y;
+    hi[2] = box.hi.z;
+    return bvh_ray_hits_box(br, lo, hi, tmin, tmax, entry);
+}
+
+typedef struct pending_node {
+    int node;
+    double entry;
+} pending_node;
+
+/* Pushes the children the ray reaches, the nearer one last (on top). */
+static int push_children(const bvh *b, const bvh_ray *br, int node, double tmin, double tmax, pending_node *stack,
+                         int top)
+{
+    int left = node + 1, right = b->nodes[node].first;
+    double left_entry, right_entry;
+    int hit_left = bvh_ray_hits_bbox(br, b->nodes[left].box, tmin, tmax, &left_entry);
+    int hit_right = bvh_ray_hits_bbox(br, b->nodes[right].box, tmin, tmax, &right_entry);
+    if (hit_left && hit_right) {
+        int near_is_left = left_entry <= right_entry;
+        stack[top].node = near_is_left ? right : left;
+        stack[top++].entry = near_is_left ? right_entry : left_entry;
+        stack[top].node = near_is_left ? left : right;
+        stack[top++].entry = near_is_left ? left_entry : right_entry;
+    } else if (hit_left || hit_right) {
+        stack[top].node = hit_left ? left : right;
+        stack[top++].entry = hit_left ? left_entry : right_entry;
+    }
+    return top;
+}
+
+int bvh_traverse(const bvh *b, const ray *r, double tmin, double tmax, bvh_item_test test, void *user)
+{
+    pending_node stack[BVH_STACK_SIZE];
+    bvh_ray br;
+    int top = 0, found = 0;
+    double entry;
+    if (b->node_count == 0)
+        return 0;
+    bvh_ray_init(&br, r);
+    if (!bvh_ray_hits_bbox(&br, b->nodes[0].box, tmin, tmax, &entry))
+        return 0;
+    stack[top].node = 0;
+    stack[top++].entry = entry;
+    while (top > 0) {
+        const pending_node pending = stack[--top];
+        const bvh_node *n = &b->nodes[pending.node];
+        int i;
+        if (pending.entry > tmax)
+            continue; /* a nearer hit was found after it was pushed */
+        if (n->count == 0) {
+            top = push_children(b, &br, pending.node, tmin, tmax, stack, top);
+            continue;
+        }
+        for (i = n->first; i < n->first + n->count; i++)
+            if (test(user, b->order[i], tmin, &tmax))
+                found = 1;
+    }
+    return found;
+}

@@ -1,4 +1,527 @@
-/* Placeholder: implemented by its owner. */
+/* 4.2.6 Trianglelist: "trianglelists consume less memory ... and are
+ * faster". The parser appends corners; prepare() shares identical vertices,
+ * drops zero-area triangles and builds a compact hierarchy in object space
+ * (float bounds rounded outward, double vertices), which intersect()
+ * traverses with the watertight triangle test. */
 #include "geom/trianglelist.h"
 
-typedef int placeholder_trianglelist;
+#include <float.h>
+#include <limits.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "geom/bvh.h"
+#include "geom/triangle.h"
+#include "util/grow.h"
+
+/* Vertex and node indices are 32-bit to keep the budget of 64 bytes per
+ * triangle; every vertex index must fit, hence the cap. */
+#define TRIANGLELIST_MAX_TRIANGLES (INT_MAX / 3)
+
+/* A triangle as written, until prepare. */
+typedef struct added_triangle {
+    vec3 corner[3];
+} added_triangle;
+
+typedef struct mesh_triangle {
+    uint32_t vertex[3];
+} mesh_triangle;
+
+/* 32 bytes: float bounds rounded outward (culling stays conservative while
+ * the triangle test itself is double), then either a leaf's range of
+ * triangles or an inner node's second child (the first is the next node). */
+typedef struct mesh_node {
+    float lo[3], hi[3];
+    uint32_t first; /* leaf: first triangle; inner: second child */
+    uint32_t count; /* leaf: triangles (> 0); inner: 0 */
+} mesh_node;
+
+struct trianglelist_shape {
+    object base;
+    added_triangle *added; /* freed by prepare */
+    int added_count, added_capacity;
+    long total_added, degenerate_count;
+    int prepared;
+    vec3 *vertices;
+    long vertex_count;
+    mesh_triangle *triangles;
+    long triangle_count;
+    mesh_node *nodes;
+    long node_count;
+    bbox local_bounds;
+};
+
+/* How hard the hierarchy works: a box test costs about as much as a
+ * triangle test in double precision, and leaves of up to 8 triangles keep
+ * the node count (and memory) well under one node per triangle. */
+static const bvh_build_options mesh_bvh_options = {8, 2.0, 1.0};
+
+static trianglelist_shape *as_list(object *o) { return (trianglelist_shape *)o; }
+static const trianglelist_shape *as_const_list(const object *o) { return (const trianglelist_shape *)o; }
+
+static vec3 mesh_corner(const trianglelist_shape *list, long triangle, int k)
+{
+    return list->vertices[list->triangles[triangle].vertex[k]];
+}
+
+/* ---- vertex sharing ---------------------------------------------------- */
+
+typedef struct vertex_table {
+    uint32_t *slots; /* vertex index, or UINT32_MAX when empty */
+    size_t mask;
+} vertex_table;
+
+/* splitmix64's finaliser (Steele, Lea and Flood 2014): a cheap mix whose
+ * every input bit affects every output bit. */
+static uint64_t mix_bits(uint64_t x)
+{
+    x ^= x >> 30;
+    x *= UINT64_C(0xbf58476d1ce4e5b9);
+    x ^= x >> 27;
+    x *= UINT64_C(0x94d049bb133111eb);
+    x ^= x >> 31;
+    return x;
+}
+
+static uint64_t double_bits(double d)
+{
+    uint64_t bits;
+    memcpy(&bits, &d, sizeof bits);
+    return bits;
+}
+
+static uint64_t vertex_hash(vec3 p)
+{
+    return mix_bits(double_bits(p.x) ^ mix_bits(double_bits(p.y) ^ mix_bits(double_bits(p.z))));
+}
+
+/* -0 and +0 are one point: stored as +0 so that they share a vertex; every
+ * other coordinate is compared bit for bit. */
+static vec3 canonical_vertex(vec3 p)
+{
+    return vec3_make(p.x == 0.0 ? 0.0 : p.x, p.y == 0.0 ? 0.0 : p.y, p.z == 0.0 ? 0.0 : p.z);
+}
+
+static int same_bits(vec3 a, vec3 b)
+{
+    return double_bits(a.x) == double_bits(b.x) && double_bits(a.y) == double_bits(b.y) &&
+           double_bits(a.z) == double_bits(b.z);
+}
+
+static int vertex_table_init(vertex_table *table, long max_vertices)
+{
+    size_t size = 16;
+    while (size < (size_t)max_vertices * 2) /* load factor at most 1/2 */
+        size *= 2;
+    table->slots = malloc(size * sizeof *table->slots);
+    if (!table->slots)
+        return -1;
+    memset(table->slots, 0xff, size * sizeof *table->slots);
+    table->mask = size - 1;
+    return 0;
+}
+
+/* The index of p in list->vertices, appending it when new; -1 when out of
+ * memory. Linear probing. */
+static long share_vertex(trianglelist_shape *list, vertex_table *table, int *vertex_capacity, vec3 p)
+{
+    size_t slot;
+    p = canonical_vertex(p);
+    for (slot = (size_t)vertex_hash(p) & table->mask;; slot = (slot + 1) & table->mask) {
+        uint32_t index = table->slots[slot];
+        if (index == UINT32_MAX)
+            break;
+        if (same_bits(list->vertices[index], p))
+            return (long)index;
+    }
+    if (list->vertex_count == *vertex_capacity) {
+        vec3 *grown = rl_grow_array(list->vertices, vertex_capacity, (int)list->vertex_count + 1,
+                                    sizeof *list->vertices);
+        if (!grown)
+            return -1;
+        list->vertices = grown;
+    }
+    list->vertices[list->vertex_count] = p;
+    table->slots[slot] = (uint32_t)list->vertex_count;
+    return list->vertex_count++;
+}
+
+/* Fills vertices and triangles from the kept (non-degenerate) triangles. */
+static int share_vertices(trianglelist_shape *list, long kept, rl_error *err)
+{
+    vertex_table table;
+    int vertex_capacity = 0, i, k;
+    vec3 *shrunk;
+    list->triangles = malloc((size_t)kept * sizeof *list->triangles);
+    if (!list->triangles || vertex_table_init(&table, kept * 3) != 0) {
+        rl_error_set(err, list->base.loc, "out of memory preparing a trianglelist of %ld triangles", kept);
+        return -1;
+    }
+    for (i = 0; i < list->added_count; i++) {
+        const added_triangle *a = &list->added[i];
+        mesh_triangle *m = &list->triangles[list->triangle_count];
+        if (triangle_is_degenerate(a->corner[0], a->corner[1], a->corner[2]))
+            continue;
+        for (k = 0; k < 3; k++) {
+            long index = share_vertex(list, &table, &vertex_capacity, a->corner[k]);
+            if (index < 0) {
+                free(table.slots);
+                rl_error_set(err, list->base.loc, "out of memory preparing a trianglelist of %ld triangles", kept);
+                return -1;
+            }
+            m->vertex[k] = (uint32_t)index;
+        }
+        list->triangle_count++;
+    }
+    free(table.slots);
+    shrunk = realloc(list->vertices, (size_t)list->vertex_count * sizeof *list->vertices);
+    if (shrunk)
+        list->vertices = shrunk;
+    return 0;
+}
+
+/* ---- hierarchy --------------------------------------------------------- */
+
+/* The nearest float at or below x (at or above for float_at_or_above), so
+ * that float bounds contain the double ones; beyond float's range the
+ * bound becomes infinite. */
+static float float_at_or_below(double x)
+{
+    float f;
+    if (x < -FLT_MAX)
+        return -INFINITY;
+    if (x > FLT_MAX)
+        return FLT_MAX;
+    f = (float)x;
+    return (double)f > x ? nextafterf(f, -INFINITY) : f;
+}
+
+static float float_at_or_above(double x)
+{
+    float f;
+    if (x > FLT_MAX)
+        return INFINITY;
+    if (x < -FLT_MAX)
+        return -FLT_MAX;
+    f = (float)x;
+    return (double)f < x ? nextafterf(f, INFINITY) : f;
+}
+
+static void compact_node(mesh_node *out, const bvh_node *in)
+{
+    out->lo[0] = float_at_or_below(in->box.lo.x);
+    out->lo[1] = float_at_or_below(in->box.lo.y);
+    out->lo[2] = float_at_or_below(in->box.lo.z);
+    out->hi[0] = float_at_or_above(in->box.hi.x);
+    out->hi[1] = float_at_or_above(in->box.hi.y);
+    out->hi[2] = float_at_or_above(in->box.hi.z);
+    out->first = (uint32_t)in->first;
+    out->count = (uint32_t)in->count;
+}
+
+static bbox mesh_triangle_box(const trianglelist_shape *list, long i)
+{
+    bbox b = bbox_empty();
+    int k;
+    for (k = 0; k < 3; k++)
+        b = bbox_add_point(b, mesh_corner(list, i, k));
+    return b;
+}
+
+/* Reorders the triangles into leaf order and keeps the compact nodes. */
+static int adopt_hierarchy(trianglelist_shape *list, const bvh *tree)
+{
+    mesh_triangle *ordered = malloc((size_t)list->triangle_count * sizeof *ordered);
+    long i;
+    list->nodes = malloc((size_t)tree->node_count * sizeof *list->nodes);
+    if (!ordered || !list->nodes) {
+        free(ordered);
+        return -1;
+    }
+    for (i = 0; i < list->triangle_count; i++)
+        ordered[i] = list->triangles[tree->order[i]];
+    free(list->triangles);
+    list->triangles = ordered;
+    for (i = 0; i < tree->node_count; i++)
+        compact_node(&list->nodes[i], &tree->nodes[i]);
+    list->node_count = tree->node_count;
+    return 0;
+}
+
+static int build_hierarchy(trianglelist_shape *list, rl_error *err)
+{
+    bbox *boxes = malloc((size_t)list->triangle_count * sizeof *boxes);
+    bvh tree;
+    long i;
+    int status = -1;
+    if (boxes) {
+        for (i = 0; i < list->triangle_count; i++)
+            boxes[i] = mesh_triangle_box(list, i);
+        status = bvh_build(&tree, boxes, (int)list->triangle_count, &mesh_bvh_options);
+        free(boxes); /* before the compact copy: it lowers the peak */
+        if (status == 0) {
+            list->local_bounds = tree.nodes[0].box;
+            status = adopt_hierarchy(list, &tree);
+            bvh_free(&tree);
+        }
+    }
+    if (status != 0)
+        rl_error_set(err, list->base.loc, "out of memory building the hierarchy of a trianglelist of %ld triangles",
+                     list->triangle_count);
+    return status;
+}
+
+/* ---- the shape's methods ----------------------------------------------- */
+
+static long count_degenerate(const trianglelist_shape *list)
+{
+    long degenerate = 0;
+    int i;
+    for (i = 0; i < list->added_count; i++) {
+        const added_triangle *a = &list->added[i];
+        degenerate += triangle_is_degenerate(a->corner[0], a->corner[1], a->corner[2]);
+    }
+    return degenerate;
+}
+
+static int trianglelist_prepare(object *o, rl_diagnostics *diag, rl_error *err)
+{
+    trianglelist_shape *list = as_list(o);
+    long kept;
+    if (list->prepared)
+        return list->triangle_count > 0 ? 0 : 1;
+    list->degenerate_count = count_degenerate(list);
+    kept = list->added_count - list->degenerate_count;
+    list->prepared = 1;
+    if (kept > 0 && share_vertices(list, kept, err) != 0)
+        return -1;
+    /* The corners as written are not needed any more: freeing them before
+     * the hierarchy is built lowers the peak by 72 bytes per triangle. */
+    free(list->added);
+    list->added = NULL;
+    list->added_count = list->added_capacity = 0;
+    if (kept > 0 && build_hierarchy(list, err) != 0)
+        return -1;
+    if (kept == 0)
+        return 1; /* the world warns that the whole list is left out */
+    if (list->degenerate_count > 0)
+        rl_warn(diag, o->loc, "%ld degenerate triangle%s left out of the trianglelist", list->degenerate_count,
+                list->degenerate_count == 1 ? "" : "s");
+    return 0;
+}
+
+typedef struct mesh_search {
+    watertight_ray triangle_ray;
+    bvh_ray box_ray;
+    double tmin, nearest;
+    long triangle;
+    double u, v;
+} mesh_search;
+
+static int ray_hits_node(const mesh_search *s, const mesh_node *n, double *entry)
+{
+    double lo[3], hi[3];
+    lo[0] = n->lo[0];
+    lo[1] = n->lo[1];
+    lo[2] = n->lo[2];
+    hi[0] = n->hi[0];
+    hi[1] = n->hi[1];
+    hi[2] = n->hi[2];
+    return bvh_ray_hits_box(&s->box_ray, lo, hi, s->tmin, s->nearest, entry);
+}
+
+static void search_leaf(const trianglelist_shape *list, const mesh_node *n, mesh_search *s)
+{
+    uint32_t i;
+    for (i = n->first; i < n->first + n->count; i++) {
+        double t, u, v;
+        if (watertight_ray_hit(&s->triangle_ray, mesh_corner(list, i, 0), mesh_corner(list, i, 1),
+                               mesh_corner(list, i, 2), s->tmin, s->nearest, &t, &u, &v)) {
+            s->nearest = t;
+            s->triangle = (long)i;
+            s->u = u;
+            s->v = v;
+        }
+    }
+}
+
+typedef struct pending_mesh_node {
+    uint32_t node;
+    double entry;
+} pending_mesh_node;
+
+/* Near child first (by entry distance), skipping any subtree that starts
+ * beyond the nearest hit found so far. */
+static void search_hierarchy(const trianglelist_shape *list, mesh_search *s)
+{
+    pending_mesh_node stack[BVH_STACK_SIZE];
+    int top = 0;
+    double entry;
+    if (!ray_hits_node(s, &list->nodes[0], &entry))
+        return;
+    stack[top].node = 0;
+    stack[top++].entry = entry;
+    while (top > 0) {
+        pending_mesh_node pending = stack[--top];
+        const mesh_node *n = &list->nodes[pending.node];
+        uint32_t left = pending.node + 1, right = n->first;
+        double left_entry, right_entry;
+        int hit_left, hit_right;
+        if (pending.entry > s->nearest)
+            continue;
+        if (n->count > 0) {
+            search_leaf(list, n, s);
+            continue;
+        }
+        hit_left = ray_hits_node(s, &list->nodes[left], &left_entry);
+        hit_right = ray_hits_node(s, &list->nodes[right], &right_entry);
+        if (hit_left && hit_right && right_entry < left_entry) {
+            stack[top].node = left;
+            stack[top++].entry = left_entry;
+            stack[top].node = right;
+            stack[top++].entry = right_entry;
+        } else {
+            if (hit_right) {
+                stack[top].node = right;
+                stack[top++].entry = right_entry;
+            }
+            if (hit_left) {
+                stack[top].node = left;
+                stack[top++].entry = left_entry;
+            }
+        }
+    }
+}
+
+static int trianglelist_intersect(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
+{
+    const trianglelist_shape *list = as_const_list(o);
+    ray local = ray_to_local(o, r);
+    mesh_search s;
+    (void)ctx;
+    if (list->node_count == 0 || watertight_ray_init(&s.triangle_ray, &local) != 0)
+        return 0;
+    bvh_ray_init(&s.box_ray, &local);
+    s.tmin = tmin;
+    s.nearest = tmax;
+    s.triangle = -1;
+    search_hierarchy(list, &s);
+    if (s.triangle < 0)
+        return 0;
+    out->t = s.nearest;
+    out->object = o;
+    out->part = (int)s.triangle;
+    out->u = s.u;
+    out->v = s.v;
+    out->flipped = 0;
+    return 1;
+}
+
+static vec3 trianglelist_surface_point(const object *o, const hit *h, const ray *r)
+{
+    const trianglelist_shape *list = as_const_list(o);
+    (void)r;
+    return point_to_world(o, triangle_barycentric_point(mesh_corner(list, h->part, 0), mesh_corner(list, h->part, 1),
+                                                        mesh_corner(list, h->part, 2), h->u, h->v));
+}
+
+static vec3 trianglelist_normal(const object *o, const hit *h, vec3 point)
+{
+    const trianglelist_shape *list = as_const_list(o);
+    (void)point;
+    /* Flat shading: 4.2.6 gives corners only, no vertex normals. */
+    return normal_to_world(o, triangle_geometric_normal(mesh_corner(list, h->part, 0), mesh_corner(list, h->part, 1),
+                                                        mesh_corner(list, h->part, 2)));
+}
+
+static bbox added_bounds(const trianglelist_shape *list)
+{
+    bbox b = bbox_empty();
+    int i, k;
+    for (i = 0; i < list->added_count; i++)
+        for (k = 0; k < 3; k++)
+            b = bbox_add_point(b, list->added[i].corner[k]);
+    return b;
+}
+
+static bbox trianglelist_bounds(const object *o)
+{
+    const trianglelist_shape *list = as_const_list(o);
+    return bbox_transform(&o->xf, list->prepared ? list->local_bounds : added_bounds(list));
+}
+
+static void trianglelist_destroy(object *o)
+{
+    trianglelist_shape *list = as_list(o);
+    free(list->added);
+    free(list->vertices);
+    free(list->triangles);
+    free(list->nodes);
+    free(list);
+}
+
+const shape_ops trianglelist_ops = {
+    SHAPE_TRIANGLELIST, "trianglelist", 0, trianglelist_intersect,
+    NULL, /* not closed: no crossings, never in CSG */
+    trianglelist_surface_point, trianglelist_normal,
+    NULL, /* no inside */
+    trianglelist_bounds,
+    NULL, /* no children */
+    trianglelist_prepare, trianglelist_destroy};
+
+object *trianglelist_new(void)
+{
+    trianglelist_shape *list = calloc(1, sizeof *list);
+    if (!list)
+        return NULL;
+    object_init(&list->base, &trianglelist_ops);
+    list->local_bounds = bbox_empty();
+    return &list->base;
+}
+
+int trianglelist_add(object *o, vec3 a, vec3 b, vec3 c)
+{
+    trianglelist_shape *list = as_list(o);
+    added_triangle *grown;
+    if (list->prepared || list->added_count >= TRIANGLELIST_MAX_TRIANGLES)
+        return -1;
+    grown = rl_grow_array(list->added, &list->added_capacity, list->added_count + 1, sizeof *list->added);
+    if (!grown)
+        return -1;
+    list->added = grown;
+    list->added[list->added_count].corner[0] = a;
+    list->added[list->added_count].corner[1] = b;
+    list->added[list->added_count].corner[2] = c;
+    list->added_count++;
+    list->total_added++;
+    return 0;
+}
+
+long trianglelist_count(const object *o) { return as_const_list(o)->total_added; }
+
+long trianglelist_kept_count(const object *o)
+{
+    const trianglelist_shape *list = as_const_list(o);
+    return list->prepared ? list->triangle_count : list->added_count;
+}
+
+long trianglelist_degenerate_count(const object *o) { return as_const_list(o)->degenerate_count; }
+long trianglelist_vertex_count(const object *o) { return as_const_list(o)->vertex_count; }
+long trianglelist_node_count(const object *o) { return as_const_list(o)->node_count; }
+
+void trianglelist_corners(const object *o, long i, vec3 corner[3])
+{
+    const trianglelist_shape *list = as_const_list(o);
+    int k;
+    for (k = 0; k < 3; k++)
+        corner[k] = list->prepared ? mesh_corner(list, i, k) : list->added[i].corner[k];
+}
+
+size_t trianglelist_memory(const object *o)
+{
+    const trianglelist_shape *list = as_const_list(o);
+    return sizeof *list + (size_t)list->added_capacity * sizeof *list->added +
+           (size_t)list->vertex_count * sizeof *list->vertices +
+           (size_t)list->triangle_count * sizeof *list->triangles + (size_t)list->node_count * sizeof *list->nodes;
+}

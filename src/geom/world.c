@@ -1,4 +1,259 @@
-/* Placeholder: implemented by its owner. */
+/* The world: prepares the top-level objects, puts the bounded ones into a
+ * hierarchy (bvh.c) and the unbounded ones into a list, and finds the
+ * nearest hit over both. 4.8's user bounding volumes stay in force: each
+ * test goes through object_intersect. */
 #include "geom/world.h"
 
-typedef int placeholder_world;
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "geom/bvh.h"
+
+/* An object with its place in the file, which breaks ties. */
+typedef struct world_entry {
+    const object *object;
+    int rank;
+} world_entry;
+
+struct scene_geometry {
+    world_entry *bounded; /* item i of the hierarchy */
+    int bounded_count;
+    world_entry *unbounded; /* tested one by one */
+    int unbounded_count;
+    bvh hierarchy;
+    world_stats stats;
+};
+
+/* Objects differ in cost, but a box test and a simple object test cost
+ * about the same; small leaves suit scenes of simple shapes. */
+static const bvh_build_options world_bvh_options = {4, 1.0, 1.0};
+
+static double seconds_now(void)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
+}
+
+/* 4.8: the user's bounding volume "must surround the visible shape
+ * fully", so the world may use its box as well: a bounded plane is then
+ * finite and joins the hierarchy. */
+static bbox bounding_volume_box(const bounding_volume *b)
+{
+    bbox local;
+    if (b->kind == BOUNDING_BOX) {
+        local = bbox_make(vec3_min(b->corner_lo, b->corner_hi), vec3_max(b->corner_lo, b->corner_hi));
+    } else {
+        vec3 r = vec3_make(b->radius, b->radius, b->radius);
+        local = bbox_make(vec3_sub(b->centre, r), vec3_add(b->centre, r));
+    }
+    /* centre - radius may round inwards; the box must contain the bound. */
+    return bbox_round_outward(bbox_transform(&b->xf, local));
+}
+
+static bbox world_box(const object *o)
+{
+    bbox box = object_bounds(o);
+    if (o->bounding)
+        box = bbox_intersection(box, bounding_volume_box(o->bounding));
+    return box;
+}
+
+/* Only finite, non-empty boxes go into the hierarchy. Everything else
+ * (planes, inverted shapes, CSG with planes, and boxes that are empty or
+ * NaN, which a shape should not return but might) is tested linearly,
+ * which is always correct. */
+static int belongs_in_hierarchy(bbox box) { return bbox_is_finite(box) && !bbox_is_empty(box); }
+
+void scene_geometry_free(scene_geometry *g)
+{
+    if (!g)
+        return;
+    free(g->bounded);
+    free(g->unbounded);
+    bvh_free(&g->hierarchy);
+    free(g);
+}
+
+static scene_geometry *geometry_new(int object_count)
+{
+    scene_geometry *g = calloc(1, sizeof *g);
+    size_t n = object_count > 0 ? (size_t)object_count : 1;
+    if (!g)
+        return NULL;
+    g->bounded = malloc(n * sizeof *g->bounded);
+    g->unbounded = malloc(n * sizeof *g->unbounded);
+    if (!g->bounded || !g->unbounded) {
+        scene_geometry_free(g);
+        return NULL;
+    }
+    return g;
+}
+
+/* Runs one object's prepare: 0 keep it, 1 leave it out (warned), -1 error. */
+static int prepare_object(object *o, rl_diagnostics *diag, rl_error *err)
+{
+    int status = o->ops->prepare ? o->ops->prepare(o, diag, err) : 0;
+    if (status == 1)
+        rl_warn(diag, o->loc, "degenerate %s left out of the scene", o->ops->name);
+    return status;
+}
+
+/* Prepares the objects and sorts them into the two lists; boxes[i] is the
+ * box of bounded entry i. */
+static int sort_objects(scene *s, scene_geometry *g, bbox *boxes, const world_options *options, rl_diagnostics *diag,
+                        rl_error *err)
+{
+    int i;
+    for (i = 0; i < s->object_count; i++) {
+        object *o = s->objects[i];
+        int status = prepare_object(o, diag, err);
+        bbox box;
+        if (status < 0)
+            return -1;
+        if (status == 1) {
+            g->stats.left_out_objects++;
+            continue;
+        }
+        box = world_box(o);
+        if (options->use_hierarchy && belongs_in_hierarchy(box)) {
+            boxes[g->bounded_count] = box;
+            g->bounded[g->bounded_count].object = o;
+            g->bounded[g->bounded_count++].rank = i;
+        } else {
+            g->unbounded[g->unbounded_count].object = o;
+            g->unbounded[g->unbounded_count++].rank = i;
+        }
+    }
+    return 0;
+}
+
+static int build_world(scene *s, scene_geometry *g, const world_options *options, rl_diagnostics *diag, rl_error *err)
+{
+    bbox *boxes = malloc((s->object_count > 0 ? (size_t)s->object_count : 1) * sizeof *boxes);
+    double start = seconds_now(), prepared;
+    int status = -1;
+    if (!boxes) {
+        rl_error_set(err, srcloc_file(s->file), "out of memory preparing %d objects", s->object_count);
+        return -1;
+    }
+    if (sort_objects(s, g, boxes, options, diag, err) == 0) {
+        prepared = seconds_now();
+        status = bvh_build(&g->hierarchy, boxes, g->bounded_count, &world_bvh_options);
+        if (status != 0)
+            rl_error_set(err, srcloc_file(s->file), "out of memory building the hierarchy of %d objects",
+                         g->bounded_count);
+        g->stats.prepare_seconds = prepared - start;
+        g->stats.build_seconds = seconds_now() - prepared;
+    }
+    free(boxes);
+    return status;
+}
+
+int scene_prepare_with_options(scene *s, const world_options *options, rl_diagnostics *diag, rl_error *err)
+{
+    scene_geometry *g;
+    scene_geometry_free(s->geometry);
+    s->geometry = NULL;
+    g = geometry_new(s->object_count);
+    if (!g) {
+        rl_error_set(err, srcloc_file(s->file), "out of memory preparing %d objects", s->object_count);
+        return -1;
+    }
+    if (build_world(s, g, options, diag, err) != 0) {
+        scene_geometry_free(g);
+        return -1;
+    }
+    g->stats.bounded_objects = g->bounded_count;
+    g->stats.unbounded_objects = g->unbounded_count;
+    g->stats.nodes = g->hierarchy.node_count;
+    g->stats.depth = g->hierarchy.depth;
+    s->geometry = g;
+    return 0;
+}
+
+int scene_prepare(scene *s, rl_diagnostics *diag, rl_error *err)
+{
+    world_options options;
+    options.use_hierarchy = 1;
+    return scene_prepare_with_options(s, &options, diag, err);
+}
+
+/* The nearest hit so far, and whose. */
+typedef struct world_search {
+    const ray *r;
+    geom_ctx *ctx;
+    const world_entry *bounded; /* the hierarchy's items */
+    hit best;
+    int best_rank, found;
+} world_search;
+
+/* Tests one object against (tmin, *tmax), where *tmax is the nearest hit
+ * so far. A hit at exactly that distance is looked for too (the interval
+ * is widened by one ulp), so that the earlier object in the file wins a
+ * tie whatever order the hierarchy visits them in. */
+static int consider_entry(world_search *ws, const world_entry *e, double tmin, double *tmax)
+{
+    double limit = ws->found ? nextafter(*tmax, INFINITY) : *tmax;
+    hit h;
+    if (!object_intersect(e->object, ws->r, tmin, limit, &h, ws->ctx))
+        return 0;
+    if (ws->found && (h.t > *tmax || (h.t == *tmax && e->rank > ws->best_rank)))
+        return 0;
+    ws->best = h;
+    ws->best_rank = e->rank;
+    ws->found = 1;
+    *tmax = h.t;
+    return 1;
+}
+
+static int consider_bounded(void *user, int item, double tmin, double *tmax)
+{
+    world_search *ws = user;
+    return consider_entry(ws, &ws->bounded[item], tmin, tmax);
+}
+
+/* Before scene_prepare: every top-level object, in file order. */
+static void search_unprepared(const scene *s, world_search *ws, double tmin, double *tmax)
+{
+    int i;
+    for (i = 0; i < s->object_count; i++) {
+        world_entry e;
+        e.object = s->objects[i];
+        e.rank = i;
+        consider_entry(ws, &e, tmin, tmax);
+    }
+}
+
+int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
+{
+    const scene_geometry *g = s->geometry;
+    world_search ws;
+    int i;
+    ws.r = r;
+    ws.ctx = ctx;
+    ws.bounded = g ? g->bounded : NULL;
+    ws.best_rank = 0;
+    ws.found = 0;
+    if (!g) {
+        search_unprepared(s, &ws, tmin, &tmax);
+    } else {
+        /* Unbounded objects first: a floor plane found early prunes much
+         * of the hierarchy for the rays that go down. */
+        for (i = 0; i < g->unbounded_count; i++)
+            consider_entry(&ws, &g->unbounded[i], tmin, &tmax);
+        bvh_traverse(&g->hierarchy, r, tmin, tmax, consider_bounded, &ws);
+    }
+    if (ws.found)
+        *out = ws.best;
+    return ws.found;
+}
+
+void scene_world_stats(const scene *s, world_stats *out)
+{
+    memset(out, 0, sizeof *out);
+    if (s->geometry)
+        *out = s->geometry->stats;
+}

@@ -10,16 +10,33 @@
  * their line) and builds the hierarchy. Returns 0, or -1 with err. */
 int scene_prepare(scene *s, rl_diagnostics *diag, rl_error *err);
 
+typedef struct world_options {
+    /* 0: every object goes into the linear list (for benchmarks and for
+     * checking the hierarchy against brute force). */
+    int use_hierarchy;
+} world_options;
+
+/* scene_prepare with a choice; scene_prepare uses the hierarchy. Calling
+ * it again frees and rebuilds the world and runs each object's prepare
+ * again, so prepare methods must be idempotent (triangle's and
+ * trianglelist's are). */
+int scene_prepare_with_options(scene *s, const world_options *options, rl_diagnostics *diag, rl_error *err);
+
 /* Frees what scene_prepare built (scene_free calls it). */
 void scene_geometry_free(scene_geometry *g);
 
-/* The nearest hit along the ray with tmin < t < tmax. */
+/* The nearest hit along the ray with tmin < t < tmax. Of hits at exactly
+ * the same distance, the object written first in the file wins, with or
+ * without the hierarchy. Before scene_prepare: a linear search. */
 int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx);
 
 /* Statistics of the hierarchy for benchmarks. */
 typedef struct world_stats {
     int bounded_objects, unbounded_objects, nodes;
     double build_seconds;
+    int left_out_objects;   /* degenerate, warned about and not traced */
+    int depth;              /* levels of the hierarchy below its root */
+    double prepare_seconds; /* the objects' own prepare (trianglelist hierarchies) */
 } world_stats;
 
 void scene_world_stats(const scene *s, world_stats *out);

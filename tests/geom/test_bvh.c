@@ -1,0 +1,392 @@
+/* The bounding volume hierarchy (src/geom/bvh.c): the nearest item and
+ * every reachable item agree with brute force over random boxes and rays;
+ * the tree's invariants hold, also for coincident and adversarial inputs;
+ * the slab test is robust for zero direction components and boundaries. */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "geom/bvh.h"
+#include "support.h"
+
+/* ---- a hash-based generator: no rand(), same numbers everywhere ---------- */
+
+static uint64_t mix64(uint64_t x)
+{
+    x += UINT64_C(0x9e3779b97f4a7c15);
+    x = (x ^ (x >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
+    x = (x ^ (x >> 27)) * UINT64_C(0x94d049bb133111eb);
+    return x ^ (x >> 31);
+}
+
+typedef struct draw {
+    uint64_t seed, n;
+} draw;
+
+static double next_unit(draw *d) { return (double)(mix64(mix64(d->seed) ^ d->n++) >> 11) * 0x1p-53; }
+static double next_range(draw *d, double lo, double hi) { return lo + (hi - lo) * next_unit(d); }
+
+static vec3 next_in_cube(draw *d, double half)
+{
+    double x = next_range(d, -half, half), y = next_range(d, -half, half);
+    return vec3_make(x, y, next_range(d, -half, half));
+}
+
+static const bvh_build_options test_options = {4, 1.0, 1.0};
+
+/* ---- brute force --------------------------------------------------------- */
+
+/* The exact (unwidened) slab test: where the ray enters the box, if it
+ * meets it within [tmin, tmax]. */
+static int ray_enters_box(const ray *r, bbox b, double tmin, double tmax, double *entry)
+{
+    int axis;
+    for (axis = 0; axis < 3; axis++) {
+        double o = vec3_get(r->origin, axis), dir = vec3_get(r->direction, axis);
+        double lo = vec3_get(b.lo, axis), hi = vec3_get(b.hi, axis), t0, t1;
+        if (dir == 0.0) {
+            if (o < lo || o > hi)
+                return 0;
+            continue;
+        }
+        t0 = (lo - o) / dir;
+        t1 = (hi - o) / dir;
+        if (t0 > t1) {
+            double swap = t0;
+            t0 = t1;
+            t1 = swap;
+        }
+        tmin = fmax(tmin, t0);
+        tmax = fmin(tmax, t1);
+    }
+    *entry = tmin;
+    return tmin <= tmax;
+}
+
+/* The item "hit" of these tests: the ray's entry into the item's box. */
+typedef struct box_search {
+    const bbox *boxes;
+    const ray *r;
+    int nearest_item;
+    char *visited; /* NULL: search for the nearest; else mark every item */
+    int visits;
+} box_search;
+
+static int test_box_item(void *user, int item, double tmin, double *tmax)
+{
+    box_search *s = user;
+    double entry;
+    s->visits++;
+    if (s->visited) {
+        s->visited[item] = 1;
+        return 0;
+    }
+    if (!ray_enters_box(s->r, s->boxes[item], tmin, *tmax, &entry))
+        return 0;
+    if (entry == *tmax && item > s->nearest_item)
+        return 0;
+    *tmax = entry;
+    s->nearest_item = item;
+    return 1;
+}
+
+static bbox *random_boxes(int count, draw *d)
+{
+    bbox *boxes = malloc((size_t)(count > 0 ? count : 1) * sizeof *boxes);
+    int i;
+    for (i = 0; i < count; i++) {
+        vec3 c = next_in_cube(d, 50.0), h = vec3_abs(next_in_cube(d, i % 7 == 0 ? 5.0 : 1.0));
+        if (i % 11 == 0)
+            h.z = 0.0; /* flat boxes, as a triangle in a coordinate plane has */
+        boxes[i] = bbox_make(vec3_sub(c, h), vec3_add(c, h));
+    }
+    return boxes;
+}
+
+static ray random_ray(draw *d)
+{
+    ray r;
+    r.origin = next_in_cube(d, 80.0);
+    r.direction = vec3_sub(next_in_cube(d, 40.0), r.origin);
+    /* Axis-parallel directions, with +0 and -0 components, now and then. */
+    switch (d->n % 9) {
+    case 0: r.direction.x = 0.0; break;
+    case 1: r.direction.y = -0.0; r.direction.z = 0.0; break;
+    default: break;
+    }
+    return r;
+}
+
+/* ---- invariants ----------------------------------------------------------- */
+
+static int box_contains(bbox outer, bbox inner)
+{
+    return outer.lo.x <= inner.lo.x && outer.lo.y <= inner.lo.y && outer.lo.z <= inner.lo.z &&
+           outer.hi.x >= inner.hi.x && outer.hi.y >= inner.hi.y && outer.hi.z >= inner.hi.z;
+}
+
+/* Every item appears in exactly one leaf, every box contains its subtree's,
+ * leaves hold at most max_leaf_items unless their items coincide. */
+static void check_invariants(const bvh *tree, const bbox *boxes, int count, const char *name)
+{
+    char *seen = calloc((size_t)(count > 0 ? count : 1), 1);
+    int i, j, in_leaves = 0;
+    ck_assert_int_eq(tree->item_count, count);
+    ck_assert_msg(tree->node_count <= 2 * count - 1, "'%s': %d nodes for %d items", name, tree->node_count, count);
+    ck_assert_msg(tree->depth <= BVH_MAX_DEPTH, "'%s': depth %d", name, tree->depth);
+    for (i = 0; i < tree->node_count; i++) {
+        const bvh_node *n = &tree->nodes[i];
+        if (n->count == 0) {
+            ck_assert_msg(n->first > i + 1 && n->first < tree->node_count, "'%s': node %d's children", name, i);
+            ck_assert_msg(box_contains(n->box, tree->nodes[i + 1].box) && box_contains(n->box, tree->nodes[n->first].box),
+                          "'%s': node %d does not contain its children", name, i);
+            continue;
+        }
+        for (j = n->first; j < n->first + n->count; j++) {
+            int item = tree->order[j];
+            ck_assert_msg(item >= 0 && item < count && !seen[item], "'%s': item %d twice or out of range", name, item);
+            seen[item] = 1;
+            ck_assert_msg(box_contains(n->box, boxes[item]), "'%s': leaf %d does not contain item %d", name, i, item);
+            if (n->count > test_options.max_leaf_items)
+                ck_assert_msg(memcmp(&boxes[item], &boxes[tree->order[n->first]], sizeof(bbox)) == 0,
+                              "'%s': leaf %d holds %d distinct items", name, i, n->count);
+        }
+        in_leaves += n->count;
+    }
+    ck_assert_msg(in_leaves == count, "'%s': %d items in leaves, expected %d", name, in_leaves, count);
+    free(seen);
+}
+
+/* ---- against brute force --------------------------------------------------- */
+
+static const int brute_counts[] = {1, 2, 3, 10, 100, 1000, 20000};
+
+START_TEST(test_nearest_matches_brute_force)
+{
+    int count = brute_counts[_i], i, j, rays = 2000;
+    draw d = {100 + (uint64_t)count, 0};
+    bbox *boxes = random_boxes(count, &d);
+    bvh tree;
+    ck_assert_int_eq(bvh_build(&tree, boxes, count, &test_options), 0);
+    check_invariants(&tree, boxes, count, "random boxes");
+    for (i = 0; i < rays; i++) {
+        ray r = random_ray(&d);
+        double tmin = i % 3 ? 0.0 : 0.3, tmax = i % 5 ? INFINITY : 0.8, nearest = tmax, entry;
+        int expected = -1, found;
+        box_search s;
+        for (j = 0; j < count; j++)
+            if (ray_enters_box(&r, boxes[j], tmin, nearest, &entry) && (entry < nearest || expected < 0)) {
+                nearest = entry;
+                expected = j;
+            }
+        memset(&s, 0, sizeof s);
+        s.boxes = boxes;
+        s.r = &r;
+        s.nearest_item = -1;
+        found = bvh_traverse(&tree, &r, tmin, tmax, test_box_item, &s);
+        ck_assert_msg(found == (expected >= 0), "%d boxes, ray %d: found %d, brute force %d", count, i, found,
+                      expected >= 0);
+        ck_assert_msg(s.nearest_item == expected, "%d boxes, ray %d: nearest item %d, brute force %d", count, i,
+                      s.nearest_item, expected);
+    }
+    bvh_free(&tree);
+    free(boxes);
+}
+END_TEST
+
+/* Without pruning, the traversal reaches every item whose box the ray
+ * meets (the node tests are conservative), and far fewer than all. */
+START_TEST(test_every_reachable_item_is_visited)
+{
+    const int count = 5000;
+    draw d = {5, 0};
+    bbox *boxes = random_boxes(count, &d);
+    char *visited = malloc(count);
+    bvh tree;
+    long visits = 0;
+    int i, j;
+    ck_assert_int_eq(bvh_build(&tree, boxes, count, &test_options), 0);
+    for (i = 0; i < 2000; i++) {
+        ray r = random_ray(&d);
+        box_search s;
+        double entry;
+        memset(visited, 0, count);
+        memset(&s, 0, sizeof s);
+        s.boxes = boxes;
+        s.r = &r;
+        s.visited = visited;
+        bvh_traverse(&tree, &r, 0.0, INFINITY, test_box_item, &s);
+        visits += s.visits;
+        for (j = 0; j < count; j++)
+            if (ray_enters_box(&r, boxes[j], 0.0, INFINITY, &entry))
+                ck_assert_msg(visited[j], "ray %d meets box %d but the traversal never reached it", i, j);
+    }
+    ck_assert_msg(visits < 2000L * count / 10, "%ld visits: the hierarchy culls almost nothing", visits);
+    bvh_free(&tree);
+    free(visited);
+    free(boxes);
+}
+END_TEST
+
+/* ---- awkward inputs ---------------------------------------------------- */
+
+typedef enum awkward_kind {
+    ALL_THE_SAME,
+    POINTS_ON_A_LINE,
+    EXPONENTIAL,
+    NESTED
+} awkward_kind;
+
+typedef struct awkward_case {
+    const char *name;
+    awkward_kind kind;
+    int count;
+} awkward_case;
+
+static const awkward_case awkward_cases[] = {
+    {"1000 identical boxes", ALL_THE_SAME, 1000},
+    {"points on a line", POINTS_ON_A_LINE, 3000},
+    {"exponentially spaced (1 : n-1 splits)", EXPONENTIAL, 1000},
+    {"nested boxes sharing a centre", NESTED, 500},
+};
+
+static bbox awkward_box(awkward_kind kind, int i)
+{
+    switch (kind) {
+    case ALL_THE_SAME: return bbox_make(vec3_make(0, 0, 0), vec3_make(1, 1, 1));
+    case POINTS_ON_A_LINE: return bbox_make(vec3_make(i, 0, 0), vec3_make(i, 0, 0));
+    case EXPONENTIAL: {
+        double x = ldexp(1.0, i % 900 - 450);
+        return bbox_make(vec3_make(x, 0, 0), vec3_make(x * 1.5, 1, 1));
+    }
+    default: return bbox_make(vec3_make(-i, -i, -i), vec3_make(i, i, i));
+    }
+}
+
+START_TEST(test_awkward_inputs_stay_shallow_and_correct)
+{
+    const awkward_case *c = &awkward_cases[_i];
+    bbox *boxes = calloc((size_t)c->count, sizeof *boxes);
+    char *visited = calloc((size_t)c->count, 1);
+    bvh tree;
+    box_search s;
+    ray r;
+    int i;
+    for (i = 0; i < c->count; i++)
+        boxes[i] = awkward_box(c->kind, i);
+    ck_assert_int_eq(bvh_build(&tree, boxes, c->count, &test_options), 0);
+    check_invariants(&tree, boxes, c->count, c->name);
+    /* A ray along the x axis meets every one of these boxes (their
+     * boundaries included): all must be reached. */
+    r.origin = vec3_make(-1e300, 0, 0);
+    r.direction = vec3_make(1, 0, 0);
+    memset(&s, 0, sizeof s);
+    s.boxes = boxes;
+    s.r = &r;
+    s.visited = visited;
+    bvh_traverse(&tree, &r, 0.0, INFINITY, test_box_item, &s);
+    for (i = 0; i < c->count; i++)
+        ck_assert_msg(visited[i], "'%s': box %d on the axis was never reached", c->name, i);
+    bvh_free(&tree);
+    free(visited);
+    free(boxes);
+}
+END_TEST
+
+START_TEST(test_empty_tree)
+{
+    bvh tree;
+    box_search s;
+    ray r;
+    memset(&s, 0, sizeof s);
+    r.origin = vec3_make(0, 0, 0);
+    r.direction = vec3_make(1, 0, 0);
+    ck_assert_int_eq(bvh_build(&tree, NULL, 0, &test_options), 0);
+    ck_assert_int_eq(tree.node_count, 0);
+    ck_assert_int_eq(bvh_traverse(&tree, &r, 0.0, INFINITY, test_box_item, &s), 0);
+    ck_assert_int_eq(s.visits, 0);
+    bvh_free(&tree);
+}
+END_TEST
+
+/* ---- the slab test ------------------------------------------------------- */
+
+typedef struct slab_case {
+    const char *name;
+    vec3 origin, direction;
+    double tmin, tmax;
+    int expect;
+} slab_case;
+
+/* Against the unit box [0,1]^3. */
+static const slab_case slab_cases[] = {
+    {"straight through", {-1, 0.5, 0.5}, {1, 0, 0}, 0, INFINITY, 1},
+    {"from inside", {0.5, 0.5, 0.5}, {0, 0, -1}, 0, INFINITY, 1},
+    {"behind", {2, 0.5, 0.5}, {1, 0, 0}, 0, INFINITY, 0},
+    {"parallel, outside the slab", {-1, 1.5, 0.5}, {1, 0, 0}, 0, INFINITY, 0},
+    {"parallel, -0 component, outside", {-1, 0.5, -0.5}, {1, 0, -0.0}, 0, INFINITY, 0},
+    {"parallel, on the lower face plane (0 * inf)", {-1, 0, 0.5}, {1, 0, 0}, 0, INFINITY, 1},
+    {"parallel, on the upper face plane, -0", {-1, 1, 0.5}, {1, -0.0, 0}, 0, INFINITY, 1},
+    {"along an edge", {-1, 1, 1}, {1, 0, 0}, 0, INFINITY, 1},
+    {"through a corner", {-1, -1, -1}, {1, 1, 1}, 0, INFINITY, 1},
+    {"touching an edge from outside", {-1, 0.5, 0}, {1, 0, 1}, 0, INFINITY, 1},
+    {"missing an edge by 1e-9", {-1, 0.5, 1e-9}, {1, 0, 1}, 0, INFINITY, 0},
+    {"box beyond tmax", {-2, 0.5, 0.5}, {1, 0, 0}, 0, 1.5, 0},
+    {"box before tmin", {-2, 0.5, 0.5}, {1, 0, 0}, 3.5, 10, 0},
+    {"box reached exactly at tmax", {-2, 0.5, 0.5}, {1, 0, 0}, 0, 2.0, 1},
+    {"zero direction inside", {0.5, 0.5, 0.5}, {0, 0, 0}, 0, INFINITY, 1},
+    {"zero direction outside", {1.5, 0.5, 0.5}, {0, 0, 0}, 0, INFINITY, 0},
+};
+
+START_TEST(test_slab_cases)
+{
+    const slab_case *c = &slab_cases[_i];
+    bbox unit = bbox_make(vec3_make(0, 0, 0), vec3_make(1, 1, 1));
+    bvh_ray br;
+    ray r;
+    double entry = NAN;
+    int got;
+    r.origin = c->origin;
+    r.direction = c->direction;
+    bvh_ray_init(&br, &r);
+    got = bvh_ray_hits_bbox(&br, unit, c->tmin, c->tmax, &entry);
+    ck_assert_msg(got == c->expect, "'%s': %d, expected %d", c->name, got, c->expect);
+    if (got)
+        ck_assert_msg(!isnan(entry) && entry >= c->tmin, "'%s': entry %g", c->name, entry);
+}
+END_TEST
+
+/* A flat box (zero thickness, as a triangle in a coordinate plane has) is
+ * met by a ray across it, at the plane, with the interval closed. */
+START_TEST(test_flat_box)
+{
+    bbox flat = bbox_make(vec3_make(0, 0, 2), vec3_make(1, 1, 2));
+    bvh_ray br;
+    ray r;
+    double entry;
+    r.origin = vec3_make(0.3, 0.3, 7);
+    r.direction = vec3_make(0, 0, -1);
+    bvh_ray_init(&br, &r);
+    ck_assert(bvh_ray_hits_bbox(&br, flat, 0.0, INFINITY, &entry));
+    ck_assert_msg(fabs(entry - 5.0) < 1e-14, "entry %.17g", entry);
+    ck_assert(bvh_ray_hits_bbox(&br, flat, 0.0, 5.0, &entry));
+    ck_assert(!bvh_ray_hits_bbox(&br, flat, 0.0, 4.999, &entry));
+}
+END_TEST
+
+Suite *suite_bvh(void)
+{
+    Suite *s = suite_create("bvh");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 120);
+    tcase_add_loop_test(tc, test_nearest_matches_brute_force, 0, (int)(sizeof brute_counts / sizeof brute_counts[0]));
+    tcase_add_test(tc, test_every_reachable_item_is_visited);
+    tcase_add_loop_test(tc, test_awkward_inputs_stay_shallow_and_correct, 0,
+                        (int)(sizeof awkward_cases / sizeof awkward_cases[0]));
+    tcase_add_test(tc, test_empty_tree);
+    tcase_add_loop_test(tc, test_slab_cases, 0, (int)(sizeof slab_cases / sizeof slab_cases[0]));
+    tcase_add_test(tc, test_flat_box);
+    suite_add_tcase(s, tc);
+    return s;
+}

@@ -1,0 +1,517 @@
+/* The world (src/geom/world.c): the hierarchy finds the same hits as the
+ * linear list (ties too), unbounded objects are found beside it, the test
+ * count grows about logarithmically with the object count, degenerate
+ * objects are left out with a warning naming their line, prepare errors
+ * come back as values. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "geom/box.h"
+#include "geom/bvh.h"
+#include "geom/plane.h"
+#include "geom/sphere.h"
+#include "geom/triangle.h"
+#include "geom/trianglelist.h"
+#include "geom/world.h"
+#include "support.h"
+
+/* ---- a hash-based generator: no rand(), same numbers everywhere ---------- */
+
+static uint64_t mix64(uint64_t x)
+{
+    x += UINT64_C(0x9e3779b97f4a7c15);
+    x = (x ^ (x >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
+    x = (x ^ (x >> 27)) * UINT64_C(0x94d049bb133111eb);
+    return x ^ (x >> 31);
+}
+
+typedef struct draw {
+    uint64_t seed, n;
+} draw;
+
+static double next_unit(draw *d) { return (double)(mix64(mix64(d->seed) ^ d->n++) >> 11) * 0x1p-53; }
+static double next_range(draw *d, double lo, double hi) { return lo + (hi - lo) * next_unit(d); }
+
+static vec3 next_in_cube(draw *d, double half)
+{
+    double x = next_range(d, -half, half), y = next_range(d, -half, half);
+    return vec3_make(x, y, next_range(d, -half, half));
+}
+
+/* ---- scenes without the parser ----------------------------------------- */
+
+typedef struct captured {
+    char message[RL_MESSAGE_MAX];
+    srcloc loc;
+    int count;
+} captured;
+
+static void capture_warning(void *user, srcloc loc, const char *message)
+{
+    captured *c = user;
+    snprintf(c->message, sizeof c->message, "%s", message);
+    c->loc = loc;
+    c->count++;
+}
+
+static rl_diagnostics capturing(captured *c)
+{
+    rl_diagnostics d;
+    memset(c, 0, sizeof *c);
+    d.warning = capture_warning;
+    d.user = c;
+    d.warning_count = 0;
+    return d;
+}
+
+/* Owns o and adds it at top level, "written" at the given line. */
+static object *add(scene *s, object *o, int line)
+{
+    ck_assert_ptr_nonnull(o);
+    o->loc = srcloc_make(s->file, line, 1);
+    ck_assert_int_eq(scene_own_object(s, o), 0);
+    ck_assert_int_eq(scene_add_top_level(s, o), 0);
+    return o;
+}
+
+static void prepare(scene *s, int use_hierarchy)
+{
+    world_options options;
+    rl_error err;
+    options.use_hierarchy = use_hierarchy;
+    ck_assert_msg(scene_prepare_with_options(s, &options, NULL, &err) == 0, "prepare: %s", err.message);
+}
+
+static unsigned long long total_tests(const geom_ctx *ctx)
+{
+    unsigned long long sum = 0;
+    int k;
+    for (k = 0; k < SHAPE_KIND_COUNT; k++)
+        sum += ctx->tests[k];
+    return sum;
+}
+
+/* Spheres of radius 0.5 at hashed positions, at a constant density (one
+ * per 64 unit cubes), so that a ray crosses about as much of any scene. */
+static scene *sphere_cloud(int count)
+{
+    scene *s = scene_new("cloud.rl");
+    double half = 0.5 * cbrt(64.0 * count);
+    draw d = {77, 0};
+    int i;
+    for (i = 0; i < count; i++)
+        add(s, sphere_new(next_in_cube(&d, half), 0.5), i + 1);
+    return s;
+}
+
+/* ---- the cost grows about logarithmically -------------------------------- */
+
+/* Fixed rays from outside the cloud, each aimed at the centre of one of
+ * its spheres (so every ray hits, possibly an earlier sphere). */
+static ray fixed_ray(const scene *s, int i, double half)
+{
+    draw d = {900, (uint64_t)i * 8};
+    const sphere_shape *target = (const sphere_shape *)s->objects[(i * 7919) % s->object_count];
+    ray r;
+    r.origin = vec3_make(-3.0 * half, next_range(&d, -1.0, 1.0) * half, next_range(&d, -1.0, 1.0) * half);
+    r.direction = vec3_sub(target->centre, r.origin);
+    return r;
+}
+
+static double mean_tests_per_ray(int count, int use_hierarchy, int *hits)
+{
+    scene *s = sphere_cloud(count);
+    double half = 0.5 * cbrt(64.0 * count);
+    geom_ctx ctx;
+    int i, rays = 64;
+    double mean;
+    geom_ctx_init(&ctx);
+    prepare(s, use_hierarchy);
+    *hits = 0;
+    for (i = 0; i < rays; i++) {
+        ray r = fixed_ray(s, i, half);
+        hit h;
+        *hits += scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx);
+    }
+    mean = (double)total_tests(&ctx) / rays;
+    geom_ctx_free(&ctx);
+    scene_free(s);
+    return mean;
+}
+
+START_TEST(test_cost_grows_logarithmically)
+{
+    int hits10, hits1000, hits100000;
+    double t10 = mean_tests_per_ray(10, 1, &hits10);
+    double t1000 = mean_tests_per_ray(1000, 1, &hits1000);
+    double t100000 = mean_tests_per_ray(100000, 1, &hits100000);
+    /* Measured: 1.02, 1.20 and 1.48 object tests per ray, where a linear
+     * search makes 10, 1000 and 100000. */
+    ck_assert_msg(hits10 == 64 && hits1000 == 64 && hits100000 == 64, "rays aimed at spheres missed: %d %d %d", hits10,
+                  hits1000, hits100000);
+    ck_assert_msg(t10 <= 3.0, "10 spheres: %.2f tests per ray", t10);
+    ck_assert_msg(t1000 <= 5.0, "1000 spheres: %.2f tests per ray", t1000);
+    ck_assert_msg(t100000 <= 10.0, "100000 spheres: %.2f tests per ray", t100000);
+    ck_assert_msg(t100000 <= 3.0 * t10, "10000x the objects cost %.1fx the tests (%.2f -> %.2f)", t100000 / t10, t10,
+                  t100000);
+}
+END_TEST
+
+START_TEST(test_without_hierarchy_every_object_is_tested)
+{
+    int hits;
+    double t = mean_tests_per_ray(1000, 0, &hits);
+    ck_assert_msg(t == 1000.0, "1000 spheres without the hierarchy: %.1f tests per ray", t);
+}
+END_TEST
+
+/* ---- the hierarchy against the linear list -------------------------------- */
+
+/* Every kind that can be at top level, bounded or not, with duplicates
+ * (exact ties), transforms, an inverted sphere and a plane. */
+static scene *mixed_scene(void)
+{
+    scene *s = scene_new("mixed.rl");
+    draw d = {3, 0};
+    xform turn = xform_rotate(vec3_make(30, 40, 50));
+    object *list, *o;
+    int i, line = 1;
+    for (i = 0; i < 300; i++) {
+        vec3 c = next_in_cube(&d, 20.0);
+        switch (i % 5) {
+        case 0: add(s, sphere_new(c, next_range(&d, 0.2, 2.0)), line++); break;
+        case 1: add(s, box_new(c, vec3_add(c, vec3_abs(next_in_cube(&d, 2.0)))), line++); break;
+        case 2:
+            add(s, triangle_new(c, vec3_add(c, next_in_cube(&d, 2.0)), vec3_add(c, next_in_cube(&d, 2.0))), line++);
+            break;
+        case 3:
+            o = add(s, box_new(c, vec3_add(c, vec3_make(1, 2, 3))), line++);
+            object_apply_transform(o, &turn);
+            break;
+        default:
+            /* An exact duplicate of the previous sphere: a tie at every hit. */
+            add(s, sphere_new(c, 1.0), line++);
+            add(s, sphere_new(c, 1.0), line++);
+            break;
+        }
+    }
+    list = add(s, trianglelist_new(), line++);
+    for (i = 0; i < 200; i++) {
+        vec3 c = next_in_cube(&d, 20.0);
+        trianglelist_add(list, c, vec3_add(c, next_in_cube(&d, 1.5)), vec3_add(c, next_in_cube(&d, 1.5)));
+    }
+    add(s, plane_new(vec3_make(0, 0, 1), -25.0), line++);
+    o = add(s, sphere_new(vec3_make(0, 0, 0), 60.0), line++);
+    o->inverted = 1; /* unbounded: everything outside radius 60 */
+    return s;
+}
+
+START_TEST(test_hierarchy_matches_linear_search)
+{
+    scene *with = mixed_scene(), *without = mixed_scene();
+    geom_ctx ctx;
+    draw d = {12, 0};
+    world_stats stats;
+    int i, hits = 0;
+    geom_ctx_init(&ctx);
+    prepare(with, 1);
+    prepare(without, 0);
+    scene_world_stats(with, &stats);
+    ck_assert_int_eq(stats.unbounded_objects, 2); /* the plane, the inverted sphere */
+    ck_assert_int_eq(stats.bounded_objects, with->object_count - 2);
+    scene_world_stats(without, &stats);
+    ck_assert_int_eq(stats.unbounded_objects, without->object_count);
+    ck_assert_int_eq(stats.nodes, 0);
+    for (i = 0; i < 20000; i++) {
+        ray r;
+        hit a, b;
+        int got_a, got_b, index_a, index_b;
+        r.origin = next_in_cube(&d, 30.0);
+        r.direction = vec3_sub(next_in_cube(&d, 20.0), r.origin);
+        got_a = scene_intersect(with, &r, 1e-9, INFINITY, &a, &ctx);
+        got_b = scene_intersect(without, &r, 1e-9, INFINITY, &b, &ctx);
+        ck_assert_msg(got_a == got_b, "ray %d: hierarchy %d, linear %d", i, got_a, got_b);
+        if (!got_a)
+            continue;
+        hits++;
+        /* Same object by position in the file, same t, same part. */
+        for (index_a = 0; with->objects[index_a] != a.object; index_a++)
+            ;
+        for (index_b = 0; without->objects[index_b] != b.object; index_b++)
+            ;
+        ck_assert_msg(index_a == index_b && a.t == b.t && a.part == b.part,
+                      "ray %d: hierarchy object %d t %.17g part %d, linear object %d t %.17g part %d", i, index_a,
+                      a.t, a.part, index_b, b.t, b.part);
+    }
+    ck_assert_msg(hits > 5000, "only %d of 20000 rays hit: the test is too weak", hits);
+    geom_ctx_free(&ctx);
+    scene_free(with);
+    scene_free(without);
+}
+END_TEST
+
+/* Of two identical spheres the one written first is hit, whatever the
+ * order the hierarchy visits them in. */
+START_TEST(test_ties_go_to_the_earlier_object)
+{
+    int use_hierarchy;
+    for (use_hierarchy = 0; use_hierarchy <= 1; use_hierarchy++) {
+        scene *s = scene_new("ties.rl");
+        object *first, *second;
+        geom_ctx ctx;
+        ray r;
+        hit h;
+        int i;
+        geom_ctx_init(&ctx);
+        /* Many decoys so that the twins land in different leaves. */
+        for (i = 0; i < 50; i++)
+            add(s, sphere_new(vec3_make(10.0 * i, 50, 0), 1.0), i + 1);
+        first = add(s, sphere_new(vec3_make(0, 0, 0), 1.0), 100);
+        for (i = 0; i < 50; i++)
+            add(s, sphere_new(vec3_make(-10.0 * i, 50, 0), 1.0), 200 + i);
+        second = add(s, sphere_new(vec3_make(0, 0, 0), 1.0), 300);
+        prepare(s, use_hierarchy);
+        r.origin = vec3_make(0, -10, 0);
+        r.direction = vec3_make(0, 1, 0);
+        ck_assert(scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx));
+        ck_assert_msg(h.object == first, "hierarchy %d: the later twin (line %d) won", use_hierarchy,
+                      h.object == second ? 300 : -1);
+        ck_assert_msg(h.t == 9.0, "t = %.17g", h.t);
+        geom_ctx_free(&ctx);
+        scene_free(s);
+    }
+}
+END_TEST
+
+/* ---- unbounded objects, bounding volumes ------------------------------------ */
+
+START_TEST(test_unbounded_objects_are_found_beside_the_hierarchy)
+{
+    scene *s = scene_new("floor.rl");
+    object *floor, *ball;
+    geom_ctx ctx;
+    world_stats stats;
+    ray r;
+    hit h;
+    geom_ctx_init(&ctx);
+    ball = add(s, sphere_new(vec3_make(0, 0, 1), 1.0), 1);
+    floor = add(s, plane_new(vec3_make(0, 0, 1), 0.0), 2);
+    prepare(s, 1);
+    scene_world_stats(s, &stats);
+    ck_assert_int_eq(stats.bounded_objects, 1);
+    ck_assert_int_eq(stats.unbounded_objects, 1);
+    r.origin = vec3_make(5, -5, 5);
+    r.direction = vec3_make(0, 0, -1);
+    ck_assert(scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx));
+    ck_assert(h.object == floor && h.t == 5.0);
+    r.origin = vec3_make(0, 0, 5);
+    ck_assert(scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx));
+    ck_assert_msg(h.object == ball && fabs(h.t - 3.0) < 1e-15, "t = %.17g", h.t);
+    ck_assert(!scene_intersect(s, &r, 0.0, 3.0 - 1e-9, &h, &ctx)); /* tmax is honoured */
+    r.direction = vec3_make(0, 0, 1);
+    ck_assert(!scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx));
+    geom_ctx_free(&ctx);
+    scene_free(s);
+}
+END_TEST
+
+/* 4.8: a user's bounding box makes even a plane finite, so it joins the
+ * hierarchy; a ray that misses the bound makes no test of the object. */
+START_TEST(test_user_bounding_volumes)
+{
+    scene *s = scene_new("bounded.rl");
+    object *bounded_plane, *ball;
+    geom_ctx ctx;
+    world_stats stats;
+    ray r;
+    hit h;
+    geom_ctx_init(&ctx);
+    bounded_plane = add(s, plane_new(vec3_make(0, 0, 1), 0.0), 1);
+    bounded_plane->bounding = calloc(1, sizeof *bounded_plane->bounding);
+    bounded_plane->bounding->kind = BOUNDING_BOX;
+    bounded_plane->bounding->corner_lo = vec3_make(-1, -1, -1);
+    bounded_plane->bounding->corner_hi = vec3_make(1, 1, 1);
+    bounded_plane->bounding->xf = xform_identity();
+    ball = add(s, sphere_new(vec3_make(10, 0, 0), 1.0), 2);
+    ball->bounding = calloc(1, sizeof *ball->bounding);
+    ball->bounding->kind = BOUNDING_SPHERE;
+    ball->bounding->centre = vec3_make(10, 0, 0);
+    ball->bounding->radius = 2.0;
+    ball->bounding->xf = xform_identity();
+    prepare(s, 1);
+    scene_world_stats(s, &stats);
+    ck_assert_int_eq(stats.bounded_objects, 2);
+    ck_assert_int_eq(stats.unbounded_objects, 0);
+    r.origin = vec3_make(0.5, 0.5, 3);
+    r.direction = vec3_make(0, 0, -1);
+    ck_assert(scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx));
+    ck_assert(h.object == bounded_plane && h.t == 3.0);
+    memset(ctx.tests, 0, sizeof ctx.tests);
+    r.origin = vec3_make(5, 0.5, 3); /* beyond the plane's bound */
+    ck_assert(!scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx));
+    ck_assert_uint_eq(total_tests(&ctx), 0);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+}
+END_TEST
+
+/* ---- degenerate objects, errors, re-preparing ------------------------------ */
+
+START_TEST(test_degenerate_objects_are_left_out_with_a_warning)
+{
+    scene *s = scene_new("flat.rl");
+    object *list;
+    captured c;
+    rl_diagnostics diag = capturing(&c);
+    rl_error err;
+    world_stats stats;
+    geom_ctx ctx;
+    ray r;
+    hit h;
+    geom_ctx_init(&ctx);
+    add(s, triangle_new(vec3_make(0, 0, 0), vec3_make(1, 1, 1), vec3_make(2, 2, 2)), 4);
+    list = add(s, trianglelist_new(), 9);
+    trianglelist_add(list, vec3_make(0, 0, 0), vec3_make(0, 0, 0), vec3_make(1, 0, 0));
+    add(s, sphere_new(vec3_make(0, 0, 0), 1.0), 12);
+    ck_assert_int_eq(scene_prepare(s, &diag, &err), 0);
+    ck_assert_int_eq(c.count, 2);
+    ck_assert_str_eq(c.message, "degenerate trianglelist left out of the scene");
+    ck_assert_int_eq(c.loc.line, 9);
+    ck_assert_str_eq(c.loc.file, "flat.rl");
+    scene_world_stats(s, &stats);
+    ck_assert_int_eq(stats.left_out_objects, 2);
+    ck_assert_int_eq(stats.bounded_objects, 1);
+    r.origin = vec3_make(0.5, -5, 0.5);
+    r.direction = vec3_make(0, 1, 0);
+    ck_assert(scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx));
+    ck_assert_int_eq(h.object->ops->kind, SHAPE_SPHERE);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+}
+END_TEST
+
+START_TEST(test_degenerate_triangle_warning_names_its_line)
+{
+    scene *s = scene_new("one.rl");
+    captured c;
+    rl_diagnostics diag = capturing(&c);
+    rl_error err;
+    add(s, triangle_new(vec3_make(1, 1, 1), vec3_make(1, 1, 1), vec3_make(0, 0, 0)), 17);
+    ck_assert_int_eq(scene_prepare(s, &diag, &err), 0);
+    ck_assert_int_eq(c.count, 1);
+    ck_assert_str_eq(c.message, "degenerate triangle left out of the scene");
+    ck_assert_int_eq(c.loc.line, 17);
+    scene_free(s);
+}
+END_TEST
+
+/* A shape whose prepare fails, to see the error come back. */
+static int failing_prepare(object *o, rl_diagnostics *diag, rl_error *err)
+{
+    (void)diag;
+    rl_error_set(err, o->loc, "cannot prepare this");
+    return -1;
+}
+
+static bbox failing_bounds(const object *o)
+{
+    (void)o;
+    return bbox_make(vec3_make(0, 0, 0), vec3_make(1, 1, 1));
+}
+
+static const shape_ops failing_ops = {SHAPE_SPHERE, "failing", 0,    NULL, NULL, NULL, NULL, NULL, failing_bounds,
+                                      NULL,         failing_prepare, NULL};
+
+START_TEST(test_prepare_errors_come_back)
+{
+    scene *s = scene_new("fail.rl");
+    object *o = malloc(sizeof *o);
+    rl_error err;
+    object_init(o, &failing_ops);
+    add(s, sphere_new(vec3_make(0, 0, 0), 1.0), 1);
+    add(s, o, 5);
+    memset(&err, 0, sizeof err);
+    ck_assert_int_eq(scene_prepare(s, NULL, &err), -1);
+    ck_assert_str_eq(err.message, "cannot prepare this");
+    ck_assert_int_eq(err.loc.line, 5);
+    ck_assert_ptr_null(s->geometry);
+    scene_free(s);
+}
+END_TEST
+
+START_TEST(test_prepare_twice_and_before_prepare)
+{
+    scene *s = sphere_cloud(100);
+    geom_ctx ctx;
+    world_stats stats;
+    ray r;
+    hit before, after;
+    double half = 0.5 * cbrt(64.0 * 100);
+    int i;
+    geom_ctx_init(&ctx);
+    for (i = 0; i < 50; i++) {
+        int got_before, got_after;
+        r = fixed_ray(s, i, half);
+        got_before = scene_intersect(s, &r, 0.0, INFINITY, &before, &ctx); /* linear, unprepared */
+        prepare(s, 1);
+        prepare(s, 1); /* rebuilds; nothing leaks (ASan) */
+        got_after = scene_intersect(s, &r, 0.0, INFINITY, &after, &ctx);
+        ck_assert_int_eq(got_before, got_after);
+        if (got_before)
+            ck_assert(before.object == after.object && before.t == after.t);
+        scene_geometry_free(s->geometry);
+        s->geometry = NULL;
+    }
+    prepare(s, 1);
+    scene_world_stats(s, &stats);
+    ck_assert_int_eq(stats.bounded_objects, 100);
+    ck_assert_msg(stats.nodes >= 2 * (100 / 4) - 1 && stats.nodes <= 199, "%d nodes", stats.nodes);
+    ck_assert_msg(stats.depth >= 5 && stats.depth <= BVH_MAX_DEPTH, "depth %d", stats.depth);
+    ck_assert(stats.build_seconds >= 0.0);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+}
+END_TEST
+
+START_TEST(test_empty_scene)
+{
+    scene *s = scene_new("empty.rl");
+    geom_ctx ctx;
+    world_stats stats;
+    ray r;
+    hit h;
+    geom_ctx_init(&ctx);
+    r.origin = vec3_make(0, 0, 0);
+    r.direction = vec3_make(0, 1, 0);
+    ck_assert(!scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx));
+    prepare(s, 1);
+    ck_assert(!scene_intersect(s, &r, 0.0, INFINITY, &h, &ctx));
+    scene_world_stats(s, &stats);
+    ck_assert_int_eq(stats.bounded_objects + stats.unbounded_objects + stats.nodes, 0);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+}
+END_TEST
+
+Suite *suite_world(void)
+{
+    Suite *s = suite_create("world");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, test_cost_grows_logarithmically);
+    tcase_add_test(tc, test_without_hierarchy_every_object_is_tested);
+    tcase_add_test(tc, test_hierarchy_matches_linear_search);
+    tcase_add_test(tc, test_ties_go_to_the_earlier_object);
+    tcase_add_test(tc, test_unbounded_objects_are_found_beside_the_hierarchy);
+    tcase_add_test(tc, test_user_bounding_volumes);
+    tcase_add_test(tc, test_degenerate_objects_are_left_out_with_a_warning);
+    tcase_add_test(tc, test_degenerate_triangle_warning_names_its_line);
+    tcase_add_test(tc, test_prepare_errors_come_back);
+    tcase_add_test(tc, test_prepare_twice_and_before_prepare);
+    tcase_add_test(tc, test_empty_scene);
+    suite_add_tcase(s, tc);
+    return s;
+}
