@@ -10,6 +10,7 @@ typedef struct disc_shape {
     vec3 centre;
     vec3 normal; /* unit length */
     double radius;
+    double offset; /* normal . centre, correctly rounded; set by disc_new and prepare */
 } disc_shape;
 
 extern const shape_ops disc_ops;

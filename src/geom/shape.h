@@ -166,7 +166,36 @@ vec3 offset_ray_origin(vec3 point, vec3 normal, vec3 direction, double error);
 /* Does the ray meet the user's bounding volume at all (for any t > tmin)? */
 int bounding_volume_hit(const bounding_volume *b, const ray *r, double tmin, double tmax);
 
-/* World bounds of a local-space box under a transform. */
+/* World bounds of a local-space box under a transform (rounded outward). */
 bbox bbox_transform(const xform *xf, bbox local);
+
+/* The box widened by a few ulps of its coordinates, so that bounds computed
+ * with rounding still contain the shape. Infinite and empty boxes stay. */
+bbox bbox_round_outward(bbox b);
+
+/* The roots t0 <= t1 of a t^2 + 2 b t + c = 0 (a != 0), given its
+ * discriminant b^2 - a c >= 0 computed by the caller in whatever stable form
+ * the shape allows. Cancellation-free: q = -(b + sign(b) sqrt(disc)), roots
+ * q / a and c / q (Press et al., Numerical Recipes, 5.6; Haines, Guenther and
+ * Akenine-Moller, "Precision Improvements for Ray/Sphere Intersection", Ray
+ * Tracing Gems ch. 7, 2019). */
+void quadratic_roots(double a, double b, double c, double discriminant, double *t0, double *t1);
+
+/* The part of a line inside a convex closed shape: from t_in, where it
+ * enters through part_in, to t_out >= t_in, where it leaves through
+ * part_out (t_in == t_out when it only touches). Every bounded primitive
+ * computes one; these turn it into the intersect and crossings results. */
+typedef struct chord {
+    double t_in, t_out;
+    int part_in, part_out;
+} chord;
+
+/* The nearest of the chord's ends with tmin < t < tmax, as a hit on o. */
+int chord_nearest_hit(const chord *c, const object *o, double tmin, double tmax, hit *out);
+/* The chord as a crossing list (entering at t_in, leaving at t_out; the
+ * point at t = -infinity is outside). Returns 0 or -1 (out of memory). */
+int chord_crossings(const chord *c, const object *o, crossing_list *out);
+/* An empty hit on o with the given t and part. */
+hit hit_make(const object *o, double t, int part);
 
 #endif

@@ -229,7 +229,7 @@ START_TEST(globals_keywords)
     ck_assert(g->fogcolor.b == 1.0);
     ck_assert(g->given & GIVEN_FORMAT);
     ck_assert(g->given & GIVEN_DISPLAY);
-    ck_assert(!(g->given & GIVEN_FOGDISTANCE) == 0);
+    ck_assert(g->given & GIVEN_FOGDISTANCE);
     scene_free(s);
     /* 4.12.10 and 5.6 */
     s = parse_ok("Globals: quickscan trace :end Sphere: :end" LIGHT);
