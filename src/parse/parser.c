@@ -184,9 +184,11 @@ double parse_number_in(parser *p, const char *what, double lo, double hi)
 {
     srcloc loc = p->tok.loc;
     double v = parse_number(p, what);
-    char range[96];
+    char range[96], low[40], high[40];
     if (v < lo || v > hi) {
-        snprintf(range, sizeof range, "between %g and %g", lo, hi);
+        parse_format_number(lo, low, sizeof low);
+        parse_format_number(hi, high, sizeof high);
+        snprintf(range, sizeof range, "between %s and %s", low, high);
         range_error(p, loc, what, v, range);
     }
     return v;

@@ -1,0 +1,1 @@
+Globals: antialiasrec 9 :end Sphere: :end Light: :end

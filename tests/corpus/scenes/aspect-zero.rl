@@ -1,0 +1,1 @@
+Sphere: :end Light: :end Camera: aspect 4 3 0 :end

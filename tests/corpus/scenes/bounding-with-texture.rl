@@ -1,0 +1,1 @@
+Sphere: bounding sphere: radius 2 texture: :end :end :end Light: :end

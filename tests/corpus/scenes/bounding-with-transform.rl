@@ -1,0 +1,1 @@
+Sphere: bounding box: transform: :end :end :end Light: :end

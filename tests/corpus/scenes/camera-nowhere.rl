@@ -1,0 +1,1 @@
+Sphere: :end Light: :end Camera: location 0 0 0 :end

@@ -1,0 +1,1 @@
+Sphere: texture: color 1.5 0 0 :end :end Light: :end

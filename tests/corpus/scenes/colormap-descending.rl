@@ -1,0 +1,1 @@
+Sphere: texture: colormap 3 0 1 0 0 0.7 0 1 0 0.2 0 0 1 :end :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: texture: colormap 2 0 1 0 0 0.9 0 0 0 :end :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: texture: colormap 1 0 1 1 1 :end :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: texture: colormap 4 0 1 0 0 1 0 0 0 :end :end Light: :end

@@ -1,0 +1,1 @@
+Cone: radius start 0 end 0 :end Light: :end

@@ -1,0 +1,1 @@
+Cone: radius 1 2 :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: radius [1m2 :end Light: :end

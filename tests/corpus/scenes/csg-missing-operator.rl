@@ -1,0 +1,1 @@
+Csg: Sphere: :end Sphere: :end :end Light: :end

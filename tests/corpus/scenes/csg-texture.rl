@@ -1,0 +1,1 @@
+Csg: Sphere: :end or Box: :end texture: :end :end Light: :end

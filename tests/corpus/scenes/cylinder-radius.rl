@@ -1,0 +1,1 @@
+Cylinder: radius -2 :end Light: :end

@@ -1,0 +1,1 @@
+Csg: Sphere: :end minus Disc: :end :end Light: :end

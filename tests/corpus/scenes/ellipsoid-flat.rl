@@ -1,0 +1,1 @@
+Ellipsoid: radius 1 1 0 :end Light: :end

@@ -1,0 +1,1 @@
+Csg: :end Light: :end

@@ -1,0 +1,1 @@
+Globals: picheight 240.5 :end Sphere: :end Light: :end

@@ -1,0 +1,1 @@
+Cylinder: height 2 end 0 0 1 :end Light: :end

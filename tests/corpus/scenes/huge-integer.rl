@@ -1,0 +1,1 @@
+Globals: picwidth 123456789012345678901234567890 :end Sphere: :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: texture: image: matype cubic :end :end :end Light: :end

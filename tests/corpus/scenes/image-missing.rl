@@ -1,0 +1,1 @@
+Sphere: texture: image: ppm no-such-image.ppm :end :end :end Light: :end

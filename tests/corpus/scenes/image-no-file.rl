@@ -1,0 +1,1 @@
+Sphere: texture: image: matype planar :end :end :end Light: :end

@@ -1,0 +1,1 @@
+Disc: invert :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: texture: ior 0.9 :end :end Light: :end

@@ -1,0 +1,1 @@
+Globals: antialiasjitter 1.5 :end Sphere: :end Light: :end

@@ -1,0 +1,1 @@
+Light: radius 2 :end Sphere: :end

@@ -1,0 +1,1 @@
+Sphere: :end Light: jitter -1 :end

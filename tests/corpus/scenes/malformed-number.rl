@@ -1,0 +1,1 @@
+Sphere: radius 1.2.3 :end Light: :end

@@ -1,0 +1,4 @@
+Sphere:
+  centre 1 2
+:end
+ Light: :end

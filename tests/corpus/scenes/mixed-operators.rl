@@ -1,0 +1,1 @@
+Csg: Sphere: :end and Box: :end plus Cone: :end :end Light: :end

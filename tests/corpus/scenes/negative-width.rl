@@ -1,0 +1,1 @@
+Globals: picwidth -320 :end Sphere: :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: radius 1e999 :end Light: :end

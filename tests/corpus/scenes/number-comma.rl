@@ -1,0 +1,1 @@
+Sphere: radius 1,5 :end Light: :end

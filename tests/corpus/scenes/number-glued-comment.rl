@@ -1,0 +1,1 @@
+Sphere: radius 2#two :end Light: :end

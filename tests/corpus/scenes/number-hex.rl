@@ -1,0 +1,1 @@
+Sphere: radius 0x10 :end Light: :end

@@ -1,0 +1,1 @@
+Plane: offset -inf :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: radius nan :end Light: :end

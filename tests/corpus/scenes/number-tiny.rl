@@ -1,0 +1,1 @@
+Sphere: centre 1e-999 0 0 :end Light: :end

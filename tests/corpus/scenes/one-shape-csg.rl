@@ -1,0 +1,1 @@
+Csg: Sphere: :end :end Light: :end

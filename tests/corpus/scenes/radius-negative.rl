@@ -1,0 +1,1 @@
+Disc: radius -1 :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: radius 0 :end Light: :end

@@ -1,0 +1,1 @@
+Globals: recdepth 0 :end Sphere: :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: texture: reflect 0 -0.5 0 :end :end Light: :end

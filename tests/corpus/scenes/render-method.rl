@@ -1,0 +1,1 @@
+Globals: rendermethod fast :end Sphere: :end Light: :end

@@ -1,0 +1,1 @@
+Box: transform: scale -1 1 1 :end :end Light: :end

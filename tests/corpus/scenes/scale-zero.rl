@@ -1,0 +1,1 @@
+Box: transform: scale 1 1 0 :end :end Light: :end

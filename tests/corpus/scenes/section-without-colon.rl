@@ -1,0 +1,4 @@
+Sphere
+  radius 1
+:end
+ Light: :end

@@ -1,0 +1,1 @@
+Sphere: :end Light: softness 500 :end

@@ -1,0 +1,3 @@
+Sphere: :end
+:end
+ Light: :end

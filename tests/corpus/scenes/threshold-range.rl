@@ -1,0 +1,1 @@
+Globals: antialiasthreshold 4 :end Sphere: :end Light: :end

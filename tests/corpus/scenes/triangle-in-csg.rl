@@ -1,0 +1,1 @@
+Csg: Sphere: :end and Triangle: :end :end Light: :end

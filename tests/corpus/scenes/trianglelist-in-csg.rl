@@ -1,0 +1,1 @@
+Csg: Trianglelist: :end or Sphere: :end :end Light: :end

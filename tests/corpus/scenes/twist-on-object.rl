@@ -1,0 +1,1 @@
+Deftransform: twist 1 :end Sphere: :end Light: :end

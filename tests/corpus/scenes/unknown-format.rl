@@ -1,0 +1,1 @@
+Globals: format gif :end Sphere: :end Light: :end

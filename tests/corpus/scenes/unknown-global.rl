@@ -1,0 +1,4 @@
+Globals:
+  picsize 320
+:end
+Sphere: :end Light: :end

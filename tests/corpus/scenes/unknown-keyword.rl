@@ -1,0 +1,4 @@
+Sphere:
+  raduis 2
+:end
+ Light: :end

@@ -1,0 +1,1 @@
+Sphere: texture: pattern stripes :end :end Light: :end

@@ -1,0 +1,3 @@
+Spehre:
+:end
+ Light: :end

@@ -1,0 +1,2 @@
+Light: :end
+Csg: Sphere: :end and Box: :end

@@ -1,0 +1,2 @@
+Sphere:
+  radius 2

@@ -1,0 +1,1 @@
+Sphere: texture: color 1 1 1

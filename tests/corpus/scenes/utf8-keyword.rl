@@ -1,0 +1,1 @@
+Sphère: :end Light: :end

@@ -1,0 +1,1 @@
+Sphere: transform: whirl 2 0.5 :end :end Light: :end

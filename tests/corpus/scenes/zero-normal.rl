@@ -1,0 +1,1 @@
+Plane: normal 0 0 0 :end Light: :end
