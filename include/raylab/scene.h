@@ -91,6 +91,7 @@ typedef struct globals {
     rgb fogcolor;            /* 4.12.13: 0.8 0.8 0.8 */
     unsigned given;          /* GIVEN_* bits */
     srcloc format_loc;       /* where `format` was written, for later errors */
+    srcloc display_loc;      /* where `display` was written */
 } globals;
 
 typedef struct scene_geometry scene_geometry; /* acceleration, built by scene_prepare */

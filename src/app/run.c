@@ -138,8 +138,9 @@ static int job_setup(job *j, rl_error *err, int *status)
     if (check_output(j, err, status) != 0)
         return -1;
     if (j->display_mode != 0 && !display_find(j->display_mode)) {
-        rl_error_set(err, srcloc_file("raylab"), "display mode %d is not available in this build (raylab -l lists the modes)",
-                     j->display_mode);
+        char why[256];
+        display_unavailable_message(j->display_mode, why, sizeof why);
+        rl_error_set(err, j->opts->has_display ? srcloc_file("raylab") : j->scene->globals.display_loc, "%s", why);
         *status = j->opts->has_display ? EXIT_RAYLAB_USAGE : EXIT_RAYLAB_ERROR;
         return -1;
     }
@@ -153,7 +154,6 @@ typedef struct run_state {
     render_ctx *ctx;
     output_file out;
     int has_output;
-    const display_ops *display_kind;
     display *display;
     unsigned char *row;
     int first_row; /* the first row this process renders (after a resume) */
@@ -161,21 +161,22 @@ typedef struct run_state {
     progress progress;
 } run_state;
 
-static void open_display(run_state *st)
+/* A display asked for with -d that cannot open is an error; one a scene's
+ * Globals ask for is a warning, since a preview is not worth losing a
+ * render over (the scene may come from a machine with a screen). */
+static int open_display(run_state *st, rl_error *err)
 {
-    rl_error err;
     job *j = st->job;
-    char title[512];
     if (j->display_mode == 0)
-        return;
-    st->display_kind = display_find(j->display_mode);
-    snprintf(title, sizeof title, "RayLab: %s", j->opts->input);
-    st->display = st->display_kind->open(j->settings.width, j->row_end - j->row_begin, title, &err);
-    if (!st->display) {
-        /* A preview is not worth losing a render over. */
-        fprintf(stderr, "raylab: warning: %s; rendering without the display\n", err.message);
-        st->display_kind = NULL;
-    }
+        return 0;
+    st->display = display_open(display_find(j->display_mode), j->settings.width, j->row_end - j->row_begin,
+                               j->opts->input, err);
+    if (st->display)
+        return 0;
+    if (j->opts->has_display)
+        return -1;
+    fprintf(stderr, "raylab: warning: %s; rendering without the display\n", err->message);
+    return 0;
 }
 
 /* -c: copies the rows an interrupted render left in the output. */
@@ -229,8 +230,7 @@ static int render_rows(run_state *st, rl_error *err)
             return -1;
         if (st->has_output && output_write_row(&st->out, st->row, err) != 0)
             return -1;
-        if (st->display)
-            st->display_kind->show_row(st->display, y - j->row_begin, st->row);
+        display_show_row(st->display, y - j->row_begin, st->row);
         st->rows_done++;
         progress_update(&st->progress, st->rows_done);
         if (j->opts->interrupt_after > 0 && y + 1 - (j->row_begin + st->first_row) == j->opts->interrupt_after)
@@ -313,26 +313,30 @@ static int run_job(job *j, rl_error *err)
             goto done;
         }
     }
-    open_display(&st);
+    if (open_display(&st, err) != 0)
+        goto failed;
     progress_start(&st.progress, j->opts->progress > 0 || (j->opts->progress < 0 && isatty(STDERR_FILENO)),
                    j->row_end - j->row_begin);
     if (render_rows(&st, err) != 0)
         goto failed;
+    /* Everything shown is on the screen before the image is in place. */
+    display_sync(st.display);
     progress_finish(&st.progress);
     status = finish_output(&st, err);
     interrupt_temp_path[0] = '\0';
     report(&st, started, cpu_started);
     if (st.display) {
-        st.display_kind->finish(st.display, j->opts->display_wait && !interrupt_count);
-        st.display_kind->close(st.display);
+        if (j->opts->display_wait && !interrupt_count && isatty(STDERR_FILENO))
+            fprintf(stderr, "raylab: done; press a key in the window (or close it) to exit\n");
+        display_finish(st.display, j->opts->display_wait && !interrupt_count);
+        display_close(st.display);
     }
     goto done;
 failed:
     rl_error_print(err, stderr);
     if (st.has_output)
         output_discard(&st.out);
-    if (st.display)
-        st.display_kind->close(st.display);
+    display_close(st.display);
 done:
     interrupt_temp_path[0] = '\0';
     render_ctx_free(st.ctx);

@@ -375,6 +375,7 @@ static void global_item(parser *p, globals *g, int which)
         g->given |= GIVEN_RECDEPTH;
         break;
     case G_DISPLAY:
+        g->display_loc = p->tok.loc;
         g->display = (int)parse_integer_in(p, "display", 0, 1000);
         g->given |= GIVEN_DISPLAY;
         break;

@@ -57,7 +57,7 @@ expect_stderr "unexpected argument 'stray'"
 expect_status 2 "$RAYLAB" -i"$demo"
 expect_stderr "no output file"
 expect_status 2 "$RAYLAB" -i"$demo" -d999 -fnone
-expect_stderr "display mode 999 is not available"
+expect_stderr "there is no display mode 999 (raylab -l lists the modes)"
 expect_status 2 "$RAYLAB" -i"$demo" --rows=5:2 -fnone
 expect_stderr "--rows=5:2 is empty"
 expect_status 2 "$RAYLAB" -i"$demo" --rows=0:241 -fnone
