@@ -184,15 +184,18 @@ class Bench:
                    "File_Gamma=1.0", "-V"] + flags
         cpu, done = run_timed(command, cwd=self.out)
         text = done.stderr.decode(errors="replace")
+        # POV-Ray's camera rays are its pixels (a border included) plus its
+        # anti-aliasing samples.
         match = re.search(r"Pixels:\s+(\d+)\s+Samples:\s+(\d+)", text)
-        samples_per_pixel = int(match.group(2)) / int(match.group(1)) if match else float("nan")
+        samples_per_pixel = (int(match.group(1)) + int(match.group(2))) / (320 * 240) if match else float("nan")
         return cpu, samples_per_pixel, image
 
     def pov(self):
         if not shutil.which("povray"):
             return "POV-Ray is not installed (apt-get install povray): no comparison."
         version = subprocess.run(["povray", "--version"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-        lines = ["POV-Ray: %s" % version.stdout.decode(errors="replace").splitlines()[0].strip(), "",
+        name = [l for l in version.stdout.decode(errors="replace").splitlines() if l.startswith("POV-Ray")]
+        lines = ["POV-Ray: %s" % (name[0].strip() if name else "unknown version"), "",
                  "| scene | our CPU s | POV-Ray CPU s | ours / POV-Ray |", "| --- | --- | --- | --- |"]
         for scene in SCENES:
             flags = ["-ar3", "-at0.3"] if scene == "aa" else []
@@ -203,7 +206,7 @@ class Bench:
                                                                ours / theirs))
         lines += ["", "Anti-aliasing at level 3 / threshold 0.3 against POV-Ray's method 2 (+AM2 +A0.3 +R4), each "
                       "compared with its own exhaustive reference (ours: -ar4 -at0; POV-Ray: +AM2 +A0.0 +R5):", "",
-                  "| scene | our rays/pixel | our PSNR dB | POV-Ray samples/pixel | POV-Ray PSNR dB |",
+                  "| scene | our rays/pixel | our PSNR dB | POV-Ray rays/pixel | POV-Ray PSNR dB |",
                   "| --- | --- | --- | --- | --- |"]
         for scene in SCENES:
             _, stats, image = self.render(scene, "aa3", ["-ar3", "-at0.3"])

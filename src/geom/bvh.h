@@ -63,43 +63,107 @@ void bvh_ray_init(bvh_ray *br, const ray *r);
 #define BVH_WIDEN_UP (1.0 + 2.0 * BVH_GAMMA3)
 #define BVH_WIDEN_DOWN (1.0 - 2.0 * BVH_GAMMA3)
 
-/* One slab: narrows [*near, *far]. A NaN (origin exactly on a slab plane of
- * a zero direction component: 0 * infinity) compares false and leaves the
- * interval alone, which counts the boundary as inside. */
-static inline void bvh_clip_slab(double origin, double inverse, double lo, double hi, int negative, double *near,
-                                 double *far)
+/* Does the ray meet the box for some t in [tmin, tmax]? *entry receives
+ * where it enters (at least tmin). Ize 2013: each slab distance is two
+ * roundings from exact (and the reciprocal one more), so widening the far
+ * distance by 2 gamma(3) before comparing never misses a box. A NaN (the
+ * origin exactly on a slab plane of a zero direction component, 0 * inf)
+ * compares false and leaves the interval alone: the boundary counts as
+ * inside. tmin must be >= 0. */
+static inline int bvh_ray_hits_box3(const bvh_ray *br, const bbox *box, double tmin, double tmax, double *entry)
 {
-    double t0 = ((negative ? hi : lo) - origin) * inverse;
-    double t1 = ((negative ? lo : hi) - origin) * inverse;
-    t0 = t0 >= 0.0 ? t0 * BVH_WIDEN_DOWN : t0 * BVH_WIDEN_UP;
-    t1 = t1 >= 0.0 ? t1 * BVH_WIDEN_UP : t1 * BVH_WIDEN_DOWN;
-    if (t0 > *near)
-        *near = t0;
-    if (t1 < *far)
-        *far = t1;
+    double near = tmin, far = tmax;
+    double t0 = ((br->negative[0] ? box->hi.x : box->lo.x) - br->origin[0]) * br->inverse[0];
+    double t1 = ((br->negative[0] ? box->lo.x : box->hi.x) - br->origin[0]) * br->inverse[0];
+    if (t0 > near)
+        near = t0;
+    if (t1 < far)
+        far = t1;
+    t0 = ((br->negative[1] ? box->hi.y : box->lo.y) - br->origin[1]) * br->inverse[1];
+    t1 = ((br->negative[1] ? box->lo.y : box->hi.y) - br->origin[1]) * br->inverse[1];
+    if (t0 > near)
+        near = t0;
+    if (t1 < far)
+        far = t1;
+    t0 = ((br->negative[2] ? box->hi.z : box->lo.z) - br->origin[2]) * br->inverse[2];
+    t1 = ((br->negative[2] ? box->lo.z : box->hi.z) - br->origin[2]) * br->inverse[2];
+    if (t0 > near)
+        near = t0;
+    if (t1 < far)
+        far = t1;
+    /* Queries never start before t = 0, so a far distance below 0 misses
+     * whatever it is multiplied by: widening up is enough. */
+    far *= BVH_WIDEN_UP;
+    *entry = near;
+    return near <= far;
 }
 
-/* Does the ray meet the box [lo, hi] for some t in [tmin, tmax]? *entry
- * receives where it enters (at least tmin). */
+/* The same for a box given as two corners (the compact mesh nodes). */
 static inline int bvh_ray_hits_box(const bvh_ray *br, const double lo[3], const double hi[3], double tmin, double tmax,
                                    double *entry)
 {
-    bvh_clip_slab(br->origin[0], br->inverse[0], lo[0], hi[0], br->negative[0], &tmin, &tmax);
-    bvh_clip_slab(br->origin[1], br->inverse[1], lo[1], hi[1], br->negative[1], &tmin, &tmax);
-    bvh_clip_slab(br->origin[2], br->inverse[2], lo[2], hi[2], br->negative[2], &tmin, &tmax);
-    *entry = tmin;
-    return tmin <= tmax;
+    bbox box = bbox_make(vec3_make(lo[0], lo[1], lo[2]), vec3_make(hi[0], hi[1], hi[2]));
+    return bvh_ray_hits_box3(br, &box, tmin, tmax, entry);
 }
 
 int bvh_ray_hits_bbox(const bvh_ray *br, bbox box, double tmin, double tmax, double *entry);
 
 /* Called for each item of a leaf the ray reaches: tests it against the
  * interval (tmin, *tmax) and, on a hit, lowers *tmax to the hit's
- * distance (or keeps it, for ties) and returns 1. */
+ * distance (or keeps it, for ties) and returns 1. Setting *tmax below tmin
+ * ends the traversal. */
 typedef int (*bvh_item_test)(void *user, int item, double tmin, double *tmax);
 
+typedef struct bvh_pending {
+    int node;
+    double entry;
+} bvh_pending;
+
 /* Visits the leaves near child first, skipping subtrees that start beyond
- * the nearest hit so far. Returns whether any item test returned 1. */
-int bvh_traverse(const bvh *b, const ray *r, double tmin, double tmax, bvh_item_test test, void *user);
+ * the nearest hit so far. Returns whether any item test returned 1. Inline,
+ * so that a caller's static test function is inlined into its traversal. */
+static inline int bvh_traverse(const bvh *b, const ray *r, double tmin, double tmax, bvh_item_test test, void *user)
+{
+    bvh_pending stack[BVH_STACK_SIZE];
+    bvh_ray br;
+    int top = 0, found = 0;
+    double entry;
+    if (b->node_count == 0)
+        return 0;
+    bvh_ray_init(&br, r);
+    if (!bvh_ray_hits_box3(&br, &b->nodes[0].box, tmin, tmax, &entry))
+        return 0;
+    stack[top].node = 0;
+    stack[top++].entry = entry;
+    while (top > 0) {
+        const bvh_pending pending = stack[--top];
+        const bvh_node *n = &b->nodes[pending.node];
+        if (pending.entry > tmax)
+            continue; /* a nearer hit was found after it was pushed */
+        if (n->count == 0) {
+            int left = pending.node + 1, right = n->first;
+            double left_entry, right_entry;
+            int hit_left = bvh_ray_hits_box3(&br, &b->nodes[left].box, tmin, tmax, &left_entry);
+            int hit_right = bvh_ray_hits_box3(&br, &b->nodes[right].box, tmin, tmax, &right_entry);
+            if (hit_left && hit_right) {
+                /* the nearer child on top */
+                int near_is_left = left_entry <= right_entry;
+                stack[top].node = near_is_left ? right : left;
+                stack[top++].entry = near_is_left ? right_entry : left_entry;
+                stack[top].node = near_is_left ? left : right;
+                stack[top++].entry = near_is_left ? left_entry : right_entry;
+            } else if (hit_left || hit_right) {
+                stack[top].node = hit_left ? left : right;
+                stack[top++].entry = hit_left ? left_entry : right_entry;
+            }
+        } else {
+            int i;
+            for (i = n->first; i < n->first + n->count; i++)
+                if (test(user, b->order[i], tmin, &tmax))
+                    found = 1;
+        }
+    }
+    return found;
+}
 
 #endif

@@ -5,6 +5,7 @@
 #include "geom/world.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -194,9 +195,22 @@ typedef struct world_search {
  * so far. A hit at exactly that distance is looked for too (the interval
  * is widened by one ulp), so that the earlier object in the file wins a
  * tie whatever order the hierarchy visits them in. */
+/* The next double above a positive finite x (nextafter without the libm
+ * call): its bit pattern plus one. */
+static double next_up(double x)
+{
+    uint64_t bits;
+    if (!(x > 0.0) || !isfinite(x))
+        return nextafter(x, INFINITY);
+    memcpy(&bits, &x, sizeof bits);
+    bits++;
+    memcpy(&x, &bits, sizeof x);
+    return x;
+}
+
 static int consider_entry(world_search *ws, const world_entry *e, double tmin, double *tmax)
 {
-    double limit = ws->found ? nextafter(*tmax, INFINITY) : *tmax;
+    double limit = ws->found ? next_up(*tmax) : *tmax;
     hit h;
     if (!object_intersect(e->object, ws->r, tmin, limit, &h, ws->ctx))
         return 0;
@@ -249,6 +263,67 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
     if (ws.found)
         *out = ws.best;
     return ws.found;
+}
+
+/* ---- shadow rays ---- */
+
+typedef struct occlusion_search {
+    const ray *r;
+    geom_ctx *ctx;
+    const world_entry *bounded;
+    const object *blocker; /* an opaque, shadow-casting surface found */
+    int unsure;            /* a surface that does not simply block was met */
+} occlusion_search;
+
+/* An object's nearest hit in the interval blocks the ray when its surface
+ * casts shadows and lets nothing through; any other hit (noshadow, or a
+ * filter) means only the full search can tell. */
+static int consider_occluder(occlusion_search *os, const object *o, double tmin, double *tmax)
+{
+    hit h;
+    if (!object_intersect(o, os->r, tmin, *tmax, &h, os->ctx))
+        return 0;
+    if (h.object->casts_shadow && rgb_is_black(h.object->texture->filter)) {
+        os->blocker = o;
+        *tmax = -INFINITY; /* prunes the rest of the hierarchy */
+        return 1;
+    }
+    os->unsure = 1;
+    return 0;
+}
+
+static int consider_bounded_occluder(void *user, int item, double tmin, double *tmax)
+{
+    occlusion_search *os = user;
+    return consider_occluder(os, os->bounded[item].object, tmin, tmax);
+}
+
+int scene_occluded(const scene *s, const ray *r, double tmin, double tmax, const object **cached, geom_ctx *ctx)
+{
+    const scene_geometry *g = s->geometry;
+    occlusion_search os;
+    double limit = tmax;
+    int i;
+    os.r = r;
+    os.ctx = ctx;
+    os.bounded = g ? g->bounded : NULL;
+    os.blocker = NULL;
+    os.unsure = 0;
+    if (!g)
+        return -1;
+    /* The object that blocked this light last time is likely to again. */
+    if (cached && *cached && consider_occluder(&os, *cached, tmin, &limit))
+        return 1;
+    for (i = 0; i < g->unbounded_count && !os.blocker; i++)
+        consider_occluder(&os, g->unbounded[i].object, tmin, &limit);
+    if (!os.blocker)
+        bvh_traverse(&g->hierarchy, r, tmin, limit, consider_bounded_occluder, &os);
+    if (os.blocker) {
+        if (cached)
+            *cached = os.blocker;
+        return 1;
+    }
+    return os.unsure ? -1 : 0;
 }
 
 void scene_world_stats(const scene *s, world_stats *out)

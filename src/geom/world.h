@@ -30,6 +30,15 @@ void scene_geometry_free(scene_geometry *g);
  * without the hierarchy. Before scene_prepare: a linear search. */
 int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx);
 
+/* For shadow rays: 1 when an opaque, shadow-casting surface lies between
+ * tmin and tmax (the light is blocked); 0 when no surface does (the light
+ * arrives whole); -1 when only surfaces that filter or cast no shadow were
+ * met, or the scene is not prepared (the caller must search them in order).
+ * It stops at the first blocker it finds, and tries `*cached` (the last
+ * blocker of this light, may be NULL) first, updating it. The answer does
+ * not depend on the cache, only the time it takes. */
+int scene_occluded(const scene *s, const ray *r, double tmin, double tmax, const object **cached, geom_ctx *ctx);
+
 /* Statistics of the hierarchy for benchmarks. */
 typedef struct world_stats {
     int bounded_objects, unbounded_objects, nodes;

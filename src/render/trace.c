@@ -33,19 +33,26 @@ static void push_ray(render_ctx *ctx, const pending_ray *pr)
 /* 4.9.1, issue 4: the light that reaches `to` from `from`: shadow-casting
  * surfaces in between multiply it by their filter (4.4.9); an opaque one
  * stops it. Refraction does not bend shadow rays. */
-static rgb shadow_transmission(render_ctx *ctx, vec3 from, vec3 to)
+static rgb shadow_transmission(render_ctx *ctx, int light_index, vec3 from, vec3 to)
 {
     rgb through = rgb_make(1.0, 1.0, 1.0);
     vec3 delta = vec3_sub(to, from);
     double distance = vec3_length(delta);
     ray r;
-    int surfaces;
+    int surfaces, occluded;
     hit h;
     ctx->stats.shadow_rays++;
     if (distance == 0.0)
         return through;
     r.origin = from;
     r.direction = vec3_scale(delta, 1.0 / distance);
+    /* Most shadow rays meet an opaque surface or nothing: the any-hit
+     * search answers them without ordering the surfaces. */
+    occluded = scene_occluded(ctx->scene, &r, 0.0, distance, &ctx->shadow_cache[light_index], &ctx->geom);
+    if (occluded == 1)
+        return rgb_make(0.0, 0.0, 0.0);
+    if (occluded == 0)
+        return through;
     for (surfaces = 0; surfaces < SHADOW_MAX_SURFACES; surfaces++) {
         vec3 p, n;
         if (!scene_intersect(ctx->scene, &r, 0.0, distance, &h, &ctx->geom))
@@ -73,7 +80,7 @@ static rgb light_transmission(render_ctx *ctx, const light *l, int light_index, 
     rgb sum = rgb_make(0.0, 0.0, 0.0);
     int i, j, cells;
     if (l->softness == 0 || l->size <= 0.0)
-        return shadow_transmission(ctx, origin, l->location);
+        return shadow_transmission(ctx, light_index, origin, l->location);
     cells = l->softness + 1;
     for (j = 0; j < cells; j++) {
         for (i = 0; i < cells; i++) {
@@ -81,7 +88,7 @@ static rgb light_transmission(render_ctx *ctx, const light *l, int light_index, 
             double u = rng_unit(rng_hash2(sample, RNG_SOFT_SHADOW_U));
             double v = rng_unit(rng_hash2(sample, RNG_SOFT_SHADOW_V));
             vec3 target = soft_light_sample(l->location, l->size, origin, l->softness, i, j, l->jitter, u, v);
-            sum = rgb_add(sum, shadow_transmission(ctx, origin, target));
+            sum = rgb_add(sum, shadow_transmission(ctx, light_index, origin, target));
         }
     }
     return rgb_scale(sum, 1.0 / ((double)cells * cells));
