@@ -37,8 +37,8 @@ static int csg_child_crossings(const csg_child *child, const ray *r, crossing_li
 }
 
 /* Every crossing of `from` at parameter t, starting at *next: updates
- * *inside to the state after them and remembers the first whose direction
- * is `wanted` (or the very first) in *chosen. */
+ * *inside to the state after them, remembers in *chosen the first whose
+ * direction is `wanted` and in *first the first of all (unless set). */
 static void csg_take_group(const crossing_list *from, int *next, double t, int *inside, const crossing **chosen,
                            const crossing **first, int wanted)
 {

@@ -15,7 +15,7 @@ static int cylinder_side(vec3 o, vec3 d, double radius, chord *out)
     double a = d.x * d.x + d.y * d.y;
     double b = o.x * d.x + o.y * d.y;
     double c = o.x * o.x + o.y * o.y - radius * radius;
-    double distance, discriminant;
+    double closest_x, closest_y, distance, discriminant;
     if (a == 0.0) {
         if (!(c <= 0.0))
             return 0;
@@ -24,7 +24,9 @@ static int cylinder_side(vec3 o, vec3 d, double radius, chord *out)
         out->part_in = out->part_out = -1;
         return 1;
     }
-    distance = hypot(o.x - d.x * (b / a), o.y - d.y * (b / a));
+    closest_x = o.x - d.x * (b / a);
+    closest_y = o.y - d.y * (b / a);
+    distance = sqrt(closest_x * closest_x + closest_y * closest_y); /* hypot is several times slower */
     discriminant = a * ((radius - distance) * (radius + distance));
     if (!(discriminant >= 0.0))
         return 0;

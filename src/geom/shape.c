@@ -125,17 +125,24 @@ static int ray_sphere_interval(vec3 centre, double radius, const ray *r, double 
     vec3 oc = vec3_sub(r->origin, centre);
     double a = vec3_dot(r->direction, r->direction);
     double b = vec3_dot(oc, r->direction);
-    vec3 closest = vec3_sub(oc, vec3_scale(r->direction, b / a));
-    double d2 = vec3_dot(closest, closest), r2 = radius * radius;
-    double half_chord, tc;
-    if (a == 0.0)
+    double d2, r2 = radius * radius, half_chord, tc;
+    vec3 closest;
+    if (!(a > 0.0))
         return vec3_dot(oc, oc) <= r2;
+    closest = vec3_add_scaled(oc, r->direction, -b / a);
+    d2 = vec3_dot(closest, closest);
     if (d2 > r2)
         return 0;
     half_chord = sqrt((r2 - d2) / a);
     tc = -b / a;
     return tc + half_chord >= tmin && tc - half_chord <= tmax;
 }
+
+/* 4.8.2: a bounding volume only saves time, so its test leans towards
+ * "hit": the volume is widened by a few ulps of its size and position, so
+ * that rounding never hides a surface lying exactly on it (a unit sphere
+ * bounded by the box from -1 to 1). */
+static double bounding_margin(vec3 a, vec3 b) { return 8.0 * DBL_EPSILON * fmax(vec3_max_abs(a), vec3_max_abs(b)); }
 
 int bounding_volume_hit(const bounding_volume *b, const ray *r, double tmin, double tmax)
 {
@@ -144,9 +151,13 @@ int bounding_volume_hit(const bounding_volume *b, const ray *r, double tmin, dou
         local.origin = affine_point(&b->xf.to_local, r->origin);
         local.direction = affine_vector(&b->xf.to_local, r->direction);
     }
-    if (b->kind == BOUNDING_BOX)
-        return ray_box_interval(b->corner_lo, b->corner_hi, &local, tmin, tmax);
-    return ray_sphere_interval(b->centre, b->radius, &local, tmin, tmax);
+    if (b->kind == BOUNDING_BOX) {
+        double m = bounding_margin(b->corner_lo, b->corner_hi);
+        vec3 margin = vec3_make(m, m, m);
+        return ray_box_interval(vec3_sub(b->corner_lo, margin), vec3_add(b->corner_hi, margin), &local, tmin, tmax);
+    }
+    return ray_sphere_interval(b->centre, b->radius + bounding_margin(b->centre, vec3_make(b->radius, 0, 0)), &local,
+                               tmin, tmax);
 }
 
 int object_intersect(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
@@ -248,9 +259,10 @@ static double translation_magnitude(const affine *a)
  *   tiny (32 ulps of it);
  * - for transformed objects the local point carried by the linear part,
  *   plus the translation (the world point is L p + T).
- * The reintersection tests (tests/geom/test_reintersection.c, 1.1 million
+ * The reintersection tests (tests/geom/test_reintersection.c, 1.07 million
  * spawned rays, scales 1e-4 to 1e6, moves to 1e7, stretches to 1000:1)
- * first fail at about 0.7 ulp of this sum; 32 ulps leaves a margin of 32. */
+ * pass with 1 ulp of this sum and first fail at 0.67 ulp (7 rays), so 32
+ * ulps leave a margin of about 48. */
 double hit_point_error(const hit *h, const ray *r, vec3 point)
 {
     const double k = 32.0 * DBL_EPSILON;

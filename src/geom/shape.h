@@ -154,8 +154,9 @@ vec3 hit_point(const hit *h, const ray *r);
 
 /* A bound on the absolute error of a computed hit point: a small multiple
  * of the machine epsilon times the magnitudes that went into it (the point,
- * the ray origin, t times the direction, and the object's transform). Never
- * a fixed epsilon, so scenes behave alike at scale 1e-4 and 1e6. */
+ * the ray origin, t times the direction, the size of the shape's bounds,
+ * and the object's transform). Never a fixed epsilon, so scenes behave
+ * alike at scale 1e-4 and 1e6 (docs/geometry.md, "Hit point error"). */
 double hit_point_error(const hit *h, const ray *r, vec3 point);
 
 /* Where a secondary ray leaving `point` in `direction` starts: moved off the

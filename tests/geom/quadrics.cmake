@@ -1,0 +1,11 @@
+# Closed primitives, flat plane and disc, CSG (src/geom/{shape,sphere,...,csg}.c).
+raylab_add_suite(shape test_shape.c)
+raylab_add_suite(sphere test_sphere.c)
+raylab_add_suite(ellipsoid test_ellipsoid.c)
+raylab_add_suite(plane test_plane.c)
+raylab_add_suite(box test_box.c)
+raylab_add_suite(disc test_disc.c)
+raylab_add_suite(cylinder test_cylinder.c)
+raylab_add_suite(cone test_cone.c)
+raylab_add_suite(csg test_csg.c)
+raylab_add_suite(reintersection test_reintersection.c)
