@@ -245,7 +245,7 @@ static int largest_axis(bbox b)
 
 static void make_leaf(build_state *st, int node, int begin, int end, bbox box)
 {
-    st->nodes[node].box = box;
+    bvh_node_set_box(&st->nodes[node], box);
     st->nodes[node].first = begin;
     st->nodes[node].count = end - begin;
 }
@@ -305,7 +305,7 @@ static void build_node(build_state *st, int node, int begin, int end, int depth)
         return;
     }
     /* Nodes are reached by index only: the array may move as it grows. */
-    st->nodes[node].box = rb.box;
+    bvh_node_set_box(&st->nodes[node], rb.box);
     st->nodes[node].count = 0;
     left = new_node(st); /* always node + 1: depth-first layout */
     if (left < 0)
@@ -390,5 +390,7 @@ void bvh_ray_init(bvh_ray *br, const ray *r)
 
 int bvh_ray_hits_bbox(const bvh_ray *br, bbox box, double tmin, double tmax, double *entry)
 {
-    return bvh_ray_hits_box3(br, &box, tmin, tmax, entry);
+    bvh_node n;
+    bvh_node_set_box(&n, box);
+    return bvh_ray_hits_bounds(br, (const double(*)[3])n.bounds, tmin, tmax, entry);
 }

@@ -15,10 +15,22 @@
  * second child is node `first`. A leaf holds items order[first ..
  * first + count - 1]. */
 typedef struct bvh_node {
-    bbox box;
+    double bounds[2][3]; /* [0] the low corner, [1] the high one; x, y, z */
     int first;
     int count; /* 0 for inner nodes */
 } bvh_node;
+
+static inline void bvh_node_set_box(bvh_node *n, bbox b)
+{
+    n->bounds[0][0] = b.lo.x, n->bounds[0][1] = b.lo.y, n->bounds[0][2] = b.lo.z;
+    n->bounds[1][0] = b.hi.x, n->bounds[1][1] = b.hi.y, n->bounds[1][2] = b.hi.z;
+}
+
+static inline bbox bvh_node_box(const bvh_node *n)
+{
+    return bbox_make(vec3_make(n->bounds[0][0], n->bounds[0][1], n->bounds[0][2]),
+                     vec3_make(n->bounds[1][0], n->bounds[1][1], n->bounds[1][2]));
+}
 
 typedef struct bvh {
     bvh_node *nodes;
@@ -70,27 +82,20 @@ void bvh_ray_init(bvh_ray *br, const ray *r);
  * origin exactly on a slab plane of a zero direction component, 0 * inf)
  * compares false and leaves the interval alone: the boundary counts as
  * inside. tmin must be >= 0. */
-static inline int bvh_ray_hits_box3(const bvh_ray *br, const bbox *box, double tmin, double tmax, double *entry)
+static inline int bvh_ray_hits_bounds(const bvh_ray *br, const double bounds[2][3], double tmin, double tmax,
+                                      double *entry)
 {
-    double near = tmin, far = tmax;
-    double t0 = ((br->negative[0] ? box->hi.x : box->lo.x) - br->origin[0]) * br->inverse[0];
-    double t1 = ((br->negative[0] ? box->lo.x : box->hi.x) - br->origin[0]) * br->inverse[0];
-    if (t0 > near)
-        near = t0;
-    if (t1 < far)
-        far = t1;
-    t0 = ((br->negative[1] ? box->hi.y : box->lo.y) - br->origin[1]) * br->inverse[1];
-    t1 = ((br->negative[1] ? box->lo.y : box->hi.y) - br->origin[1]) * br->inverse[1];
-    if (t0 > near)
-        near = t0;
-    if (t1 < far)
-        far = t1;
-    t0 = ((br->negative[2] ? box->hi.z : box->lo.z) - br->origin[2]) * br->inverse[2];
-    t1 = ((br->negative[2] ? box->lo.z : box->hi.z) - br->origin[2]) * br->inverse[2];
-    if (t0 > near)
-        near = t0;
-    if (t1 < far)
-        far = t1;
+    double near = tmin, far = tmax, t0, t1;
+    int axis;
+    for (axis = 0; axis < 3; axis++) {
+        /* the near plane is the low one unless the direction is negative */
+        t0 = (bounds[br->negative[axis]][axis] - br->origin[axis]) * br->inverse[axis];
+        t1 = (bounds[1 - br->negative[axis]][axis] - br->origin[axis]) * br->inverse[axis];
+        if (t0 > near)
+            near = t0;
+        if (t1 < far)
+            far = t1;
+    }
     /* Queries never start before t = 0, so a far distance below 0 misses
      * whatever it is multiplied by: widening up is enough. */
     far *= BVH_WIDEN_UP;
@@ -102,8 +107,13 @@ static inline int bvh_ray_hits_box3(const bvh_ray *br, const bbox *box, double t
 static inline int bvh_ray_hits_box(const bvh_ray *br, const double lo[3], const double hi[3], double tmin, double tmax,
                                    double *entry)
 {
-    bbox box = bbox_make(vec3_make(lo[0], lo[1], lo[2]), vec3_make(hi[0], hi[1], hi[2]));
-    return bvh_ray_hits_box3(br, &box, tmin, tmax, entry);
+    double bounds[2][3];
+    int axis;
+    for (axis = 0; axis < 3; axis++) {
+        bounds[0][axis] = lo[axis];
+        bounds[1][axis] = hi[axis];
+    }
+    return bvh_ray_hits_bounds(br, (const double(*)[3])bounds, tmin, tmax, entry);
 }
 
 int bvh_ray_hits_bbox(const bvh_ray *br, bbox box, double tmin, double tmax, double *entry);
@@ -131,7 +141,7 @@ static inline int bvh_traverse(const bvh *b, const ray *r, double tmin, double t
     if (b->node_count == 0)
         return 0;
     bvh_ray_init(&br, r);
-    if (!bvh_ray_hits_box3(&br, &b->nodes[0].box, tmin, tmax, &entry))
+    if (!bvh_ray_hits_bounds(&br, (const double(*)[3])b->nodes[0].bounds, tmin, tmax, &entry))
         return 0;
     stack[top].node = 0;
     stack[top++].entry = entry;
@@ -143,8 +153,8 @@ static inline int bvh_traverse(const bvh *b, const ray *r, double tmin, double t
         if (n->count == 0) {
             int left = pending.node + 1, right = n->first;
             double left_entry, right_entry;
-            int hit_left = bvh_ray_hits_box3(&br, &b->nodes[left].box, tmin, tmax, &left_entry);
-            int hit_right = bvh_ray_hits_box3(&br, &b->nodes[right].box, tmin, tmax, &right_entry);
+            int hit_left = bvh_ray_hits_bounds(&br, (const double(*)[3])b->nodes[left].bounds, tmin, tmax, &left_entry);
+            int hit_right = bvh_ray_hits_bounds(&br, (const double(*)[3])b->nodes[right].bounds, tmin, tmax, &right_entry);
             if (hit_left && hit_right) {
                 /* the nearer child on top */
                 int near_is_left = left_entry <= right_entry;

@@ -254,7 +254,7 @@ static int csg_prepare(object *o, rl_diagnostics *diag, rl_error *err)
     int i, kept = 0, empty = 0;
     for (i = 0; i < csg->child_count; i++) {
         csg_child child = csg->children[i];
-        int status = child.shape->ops->prepare ? child.shape->ops->prepare(child.shape, diag, err) : 0;
+        int status = object_prepare(child.shape, diag, err);
         if (status < 0)
             return -1;
         if (status == 0) {

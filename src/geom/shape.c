@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/fp.h"
 #include "util/grow.h"
 
 int crossing_list_push(crossing_list *list, const crossing *c)
@@ -74,12 +75,31 @@ void object_init(object *o, const shape_ops *ops)
     o->xf = xform_identity();
     o->world_to_texture = affine_identity();
     o->casts_shadow = 1;
+    o->extent = -1.0;
+}
+
+/* The largest side of the shape's world bounds, 0 when unbounded. */
+static double world_extent(const object *o)
+{
+    bbox b = o->ops->bounds(o);
+    if (bbox_is_finite(b) && !bbox_is_empty(b))
+        return vec3_max_abs(vec3_sub(b.hi, b.lo));
+    return 0.0;
+}
+
+int object_prepare(object *o, rl_diagnostics *diag, rl_error *err)
+{
+    int status = o->ops->prepare ? o->ops->prepare(o, diag, err) : 0;
+    if (status == 0)
+        o->extent = world_extent(o);
+    return status;
 }
 
 int object_apply_transform(object *o, const xform *outer)
 {
     if (outer->is_identity)
         return 0;
+    o->extent = -1.0; /* the bounds moved */
     xform_then(&o->xf, outer);
     o->world_to_texture = affine_compose(&o->world_to_texture, &outer->to_local);
     if (o->bounding)
@@ -268,9 +288,8 @@ double hit_point_error(const hit *h, const ray *r, vec3 point)
     const double k = 32.0 * DBL_EPSILON;
     const object *o = h->object;
     double magnitude = vec3_max_abs(point) + vec3_max_abs(r->origin) + fabs(h->t) * vec3_max_abs(r->direction);
-    bbox b = o->ops->bounds(o);
-    if (bbox_is_finite(b) && !bbox_is_empty(b))
-        magnitude += vec3_max_abs(vec3_sub(b.hi, b.lo));
+    /* cached by object_prepare; computed here for unprepared objects */
+    magnitude += o->extent >= 0.0 ? o->extent : world_extent(o);
     if (!o->xf.is_identity) {
         vec3 local = affine_point(&o->xf.to_local, point);
         magnitude += vec3_max_abs(local) * linear_magnitude(&o->xf.to_world) + translation_magnitude(&o->xf.to_world);
@@ -282,9 +301,9 @@ double hit_point_error(const hit *h, const ray *r, vec3 point)
 static double nudge_away(double value, double away)
 {
     if (away > 0.0)
-        return nextafter(value, INFINITY);
+        return fp_next_up(value);
     if (away < 0.0)
-        return nextafter(value, -INFINITY);
+        return fp_next_down(value);
     return value;
 }
 

@@ -107,6 +107,10 @@ struct shape_ops {
 /* Base defaults: identity transform, no texture, shadows on, not inverted. */
 void object_init(object *o, const shape_ops *ops);
 
+/* Runs ops->prepare (0 keep, 1 degenerate, -1 error) and, for a kept
+ * object, caches what the tracer needs of it (its extent). */
+int object_prepare(object *o, rl_diagnostics *diag, rl_error *err);
+
 /* An enclosing transform (a CSG's end transform, Deftransform): moves the
  * object, its texture frame and its bounding volume; recurses into CSG
  * children. Returns 0. */

@@ -2,6 +2,8 @@
  * sphere's own space; the hit point is re-projected onto the surface. */
 #include "geom/sphere.h"
 
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 
 int sphere_line_chord(vec3 oc, vec3 direction, double radius, double *t0, double *t1)
@@ -9,13 +11,19 @@ int sphere_line_chord(vec3 oc, vec3 direction, double radius, double *t0, double
     double a = vec3_dot(direction, direction);
     double b = vec3_dot(oc, direction); /* half the linear coefficient */
     double c = vec3_dot(oc, oc) - radius * radius;
-    double distance, discriminant;
+    double distance, discriminant, squared;
+    vec3 nearest;
     if (!(a > 0.0))
         return 0;
     /* b^2 - a c = a (r^2 - |oc - (b / a) d|^2): the distance from the centre
      * to the line is computed directly instead of as the difference of two
-     * large numbers (Haines et al., Ray Tracing Gems ch. 7, eq. 7.5). */
-    distance = vec3_length(vec3_add_scaled(oc, direction, -b / a));
+     * large numbers (Haines et al., Ray Tracing Gems ch. 7, eq. 7.5). Most
+     * lines miss: compare squares before taking the root. */
+    nearest = vec3_add_scaled(oc, direction, -b / a);
+    squared = vec3_dot(nearest, nearest);
+    if (squared > radius * radius * (1.0 + 4.0 * DBL_EPSILON))
+        return 0;
+    distance = sqrt(squared);
     discriminant = a * ((radius - distance) * (radius + distance));
     if (!(discriminant >= 0.0))
         return 0;

@@ -210,12 +210,12 @@ static float float_at_or_above(double x)
 
 static void compact_node(mesh_node *out, const bvh_node *in)
 {
-    out->lo[0] = float_at_or_below(in->box.lo.x);
-    out->lo[1] = float_at_or_below(in->box.lo.y);
-    out->lo[2] = float_at_or_below(in->box.lo.z);
-    out->hi[0] = float_at_or_above(in->box.hi.x);
-    out->hi[1] = float_at_or_above(in->box.hi.y);
-    out->hi[2] = float_at_or_above(in->box.hi.z);
+    out->lo[0] = float_at_or_below(in->bounds[0][0]);
+    out->lo[1] = float_at_or_below(in->bounds[0][1]);
+    out->lo[2] = float_at_or_below(in->bounds[0][2]);
+    out->hi[0] = float_at_or_above(in->bounds[1][0]);
+    out->hi[1] = float_at_or_above(in->bounds[1][1]);
+    out->hi[2] = float_at_or_above(in->bounds[1][2]);
     out->first = (uint32_t)in->first;
     out->count = (uint32_t)in->count;
 }
@@ -261,7 +261,7 @@ static int build_hierarchy(trianglelist_shape *list, rl_error *err)
         status = bvh_build(&tree, boxes, (int)list->triangle_count, &mesh_bvh_options);
         free(boxes); /* before the compact copy: it lowers the peak */
         if (status == 0) {
-            list->local_bounds = tree.nodes[0].box;
+            list->local_bounds = bvh_node_box(&tree.nodes[0]);
             status = adopt_hierarchy(list, &tree);
             bvh_free(&tree);
         }

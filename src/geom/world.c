@@ -5,12 +5,12 @@
 #include "geom/world.h"
 
 #include <math.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "geom/bvh.h"
+#include "util/fp.h"
 
 /* An object with its place in the file, which breaks ties. */
 typedef struct world_entry {
@@ -96,7 +96,7 @@ static scene_geometry *geometry_new(int object_count)
 /* Runs one object's prepare: 0 keep it, 1 leave it out (warned), -1 error. */
 static int prepare_object(object *o, rl_diagnostics *diag, rl_error *err)
 {
-    int status = o->ops->prepare ? o->ops->prepare(o, diag, err) : 0;
+    int status = object_prepare(o, diag, err);
     if (status == 1)
         rl_warn(diag, o->loc, "degenerate %s left out of the scene", o->ops->name);
     return status;
@@ -195,22 +195,9 @@ typedef struct world_search {
  * so far. A hit at exactly that distance is looked for too (the interval
  * is widened by one ulp), so that the earlier object in the file wins a
  * tie whatever order the hierarchy visits them in. */
-/* The next double above a positive finite x (nextafter without the libm
- * call): its bit pattern plus one. */
-static double next_up(double x)
-{
-    uint64_t bits;
-    if (!(x > 0.0) || !isfinite(x))
-        return nextafter(x, INFINITY);
-    memcpy(&bits, &x, sizeof bits);
-    bits++;
-    memcpy(&x, &bits, sizeof x);
-    return x;
-}
-
 static int consider_entry(world_search *ws, const world_entry *e, double tmin, double *tmax)
 {
-    double limit = ws->found ? next_up(*tmax) : *tmax;
+    double limit = ws->found ? fp_next_up(*tmax) : *tmax;
     hit h;
     if (!object_intersect(e->object, ws->r, tmin, limit, &h, ws->ctx))
         return 0;

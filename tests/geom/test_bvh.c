@@ -139,7 +139,7 @@ static void check_invariants(const bvh *tree, const bbox *boxes, int count, cons
         const bvh_node *n = &tree->nodes[i];
         if (n->count == 0) {
             ck_assert_msg(n->first > i + 1 && n->first < tree->node_count, "'%s': node %d's children", name, i);
-            ck_assert_msg(box_contains(n->box, tree->nodes[i + 1].box) && box_contains(n->box, tree->nodes[n->first].box),
+            ck_assert_msg(box_contains(bvh_node_box(n), bvh_node_box(&tree->nodes[i + 1])) && box_contains(bvh_node_box(n), bvh_node_box(&tree->nodes[n->first])),
                           "'%s': node %d does not contain its children", name, i);
             continue;
         }
@@ -147,7 +147,7 @@ static void check_invariants(const bvh *tree, const bbox *boxes, int count, cons
             int item = tree->order[j];
             ck_assert_msg(item >= 0 && item < count && !seen[item], "'%s': item %d twice or out of range", name, item);
             seen[item] = 1;
-            ck_assert_msg(box_contains(n->box, boxes[item]), "'%s': leaf %d does not contain item %d", name, i, item);
+            ck_assert_msg(box_contains(bvh_node_box(n), boxes[item]), "'%s': leaf %d does not contain item %d", name, i, item);
             if (n->count > test_options.max_leaf_items)
                 ck_assert_msg(memcmp(&boxes[item], &boxes[tree->order[n->first]], sizeof(bbox)) == 0,
                               "'%s': leaf %d holds %d distinct items", name, i, n->count);
