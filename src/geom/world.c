@@ -254,63 +254,73 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
 
 /* ---- shadow rays ---- */
 
-typedef struct occlusion_search {
+typedef struct transmission_search {
     const ray *r;
     geom_ctx *ctx;
     const world_entry *bounded;
-    const object *blocker; /* an opaque, shadow-casting surface found */
-    int unsure;            /* a surface that does not simply block was met */
-} occlusion_search;
+    const object *skip;   /* already done (the cached blocker) */
+    const object *blocker; /* the object that made the light black */
+    rgb through;
+} transmission_search;
 
-/* An object's nearest hit in the interval blocks the ray when its surface
- * casts shadows and lets nothing through; any other hit (noshadow, or a
- * filter) means only the full search can tell. */
-static int consider_occluder(occlusion_search *os, const object *o, double tmin, double *tmax)
+/* Multiplies in the filter of every shadow-casting surface of one object
+ * between tmin and tmax. The ray never moves, so each call finds the same
+ * roots bit for bit and t > the last hit skips exactly the surfaces counted
+ * already. Returns 1 when the light is black. */
+static int filter_through_object(transmission_search *ts, const object *o, double tmin, double tmax)
 {
     hit h;
-    if (!object_intersect(o, os->r, tmin, *tmax, &h, os->ctx))
-        return 0;
-    if (h.object->casts_shadow && rgb_is_black(h.object->texture->filter)) {
-        os->blocker = o;
-        *tmax = -INFINITY; /* prunes the rest of the hierarchy */
-        return 1;
+    double from = tmin;
+    while (object_intersect(o, ts->r, from, tmax, &h, ts->ctx)) {
+        if (h.object->casts_shadow) {
+            ts->through = rgb_mul(ts->through, h.object->texture->filter);
+            if (rgb_is_black(ts->through)) {
+                ts->blocker = o;
+                return 1;
+            }
+        }
+        from = h.t;
     }
-    os->unsure = 1;
     return 0;
 }
 
-static int consider_bounded_occluder(void *user, int item, double tmin, double *tmax)
+static int filter_through_entry(void *user, int item, double tmin, double *tmax)
 {
-    occlusion_search *os = user;
-    return consider_occluder(os, os->bounded[item].object, tmin, tmax);
+    transmission_search *ts = user;
+    const object *o = ts->bounded[item].object;
+    if (o != ts->skip && filter_through_object(ts, o, tmin, *tmax))
+        *tmax = -INFINITY; /* black: prunes the rest of the hierarchy */
+    return 0;
 }
 
-int scene_occluded(const scene *s, const ray *r, double tmin, double tmax, const object **cached, geom_ctx *ctx)
+rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, const object **cached, geom_ctx *ctx)
 {
     const scene_geometry *g = s->geometry;
-    occlusion_search os;
-    double limit = tmax;
+    transmission_search ts;
     int i;
-    os.r = r;
-    os.ctx = ctx;
-    os.bounded = g ? g->bounded : NULL;
-    os.blocker = NULL;
-    os.unsure = 0;
-    if (!g)
-        return -1;
+    ts.r = r;
+    ts.ctx = ctx;
+    ts.bounded = g ? g->bounded : NULL;
+    ts.skip = cached ? *cached : NULL;
+    ts.blocker = NULL;
+    ts.through = rgb_make(1.0, 1.0, 1.0);
     /* The object that blocked this light last time is likely to again. */
-    if (cached && *cached && consider_occluder(&os, *cached, tmin, &limit))
-        return 1;
-    for (i = 0; i < g->unbounded_count && !os.blocker; i++)
-        consider_occluder(&os, g->unbounded[i].object, tmin, &limit);
-    if (!os.blocker)
-        bvh_traverse(&g->hierarchy, r, tmin, limit, consider_bounded_occluder, &os);
-    if (os.blocker) {
-        if (cached)
-            *cached = os.blocker;
-        return 1;
+    if (ts.skip && filter_through_object(&ts, ts.skip, tmin, tmax))
+        return ts.through;
+    if (!g) {
+        for (i = 0; i < s->object_count && !ts.blocker; i++)
+            if (s->objects[i] != ts.skip)
+                filter_through_object(&ts, s->objects[i], tmin, tmax);
+    } else {
+        for (i = 0; i < g->unbounded_count && !ts.blocker; i++)
+            if (g->unbounded[i].object != ts.skip)
+                filter_through_object(&ts, g->unbounded[i].object, tmin, tmax);
+        if (!ts.blocker)
+            bvh_traverse(&g->hierarchy, r, tmin, tmax, filter_through_entry, &ts);
     }
-    return os.unsure ? -1 : 0;
+    if (ts.blocker && cached)
+        *cached = ts.blocker;
+    return ts.through;
 }
 
 void scene_world_stats(const scene *s, world_stats *out)

@@ -30,14 +30,14 @@ void scene_geometry_free(scene_geometry *g);
  * without the hierarchy. Before scene_prepare: a linear search. */
 int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx);
 
-/* For shadow rays: 1 when an opaque, shadow-casting surface lies between
- * tmin and tmax (the light is blocked); 0 when no surface does (the light
- * arrives whole); -1 when only surfaces that filter or cast no shadow were
- * met, or the scene is not prepared (the caller must search them in order).
- * It stops at the first blocker it finds, and tries `*cached` (the last
- * blocker of this light, may be NULL) first, updating it. The answer does
- * not depend on the cache, only the time it takes. */
-int scene_occluded(const scene *s, const ray *r, double tmin, double tmax, const object **cached, geom_ctx *ctx);
+/* For shadow rays (4.9.1, 4.4.9): the light that passes between tmin and
+ * tmax, the product of the filters of every shadow-casting surface in
+ * between (noshadow surfaces are ignored); black as soon as an opaque one
+ * is met. The product does not depend on the order of the surfaces, so one
+ * pass over the hierarchy finds them all. `*cached` (may be NULL) is the
+ * object that last made this light black; it is tried first and updated.
+ * The answer does not depend on the cache, only the time it takes. */
+rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, const object **cached, geom_ctx *ctx);
 
 /* Statistics of the hierarchy for benchmarks. */
 typedef struct world_stats {

@@ -11,8 +11,7 @@
 enum rng_purpose {
     RNG_AA_JITTER_X = 1,
     RNG_AA_JITTER_Y,
-    RNG_SOFT_SHADOW_U,
-    RNG_SOFT_SHADOW_V,
+    RNG_SOFT_SHADOW,
     RNG_CHILD_RAY
 };
 
@@ -33,5 +32,9 @@ static inline uint64_t rng_hash4(uint64_t a, uint64_t b, uint64_t c, uint64_t d)
 
 /* A double in [0, 1) from the top 53 bits. */
 static inline double rng_unit(uint64_t h) { return (double)(h >> 11) * (1.0 / 9007199254740992.0); }
+
+/* Two doubles in [0, 1) from one hash, 32 bits each (jitter needs no more). */
+static inline double rng_unit_high(uint64_t h) { return (double)(h >> 32) * (1.0 / 4294967296.0); }
+static inline double rng_unit_low(uint64_t h) { return (double)(h & 0xffffffffu) * (1.0 / 4294967296.0); }
 
 #endif

@@ -13,9 +13,6 @@
 #include "shade/lighting.h"
 #include "util/grow.h"
 
-/* A shadow ray passes at most this many filtering surfaces. */
-#define SHADOW_MAX_SURFACES 100000
-
 static void push_ray(render_ctx *ctx, const pending_ray *pr)
 {
     if (ctx->stack_count == ctx->stack_capacity) {
@@ -30,47 +27,20 @@ static void push_ray(render_ctx *ctx, const pending_ray *pr)
     ctx->stack[ctx->stack_count++] = *pr;
 }
 
-/* 4.9.1, issue 4: the light that reaches `to` from `from`: shadow-casting
- * surfaces in between multiply it by their filter (4.4.9); an opaque one
- * stops it. Refraction does not bend shadow rays. */
+/* 4.9.1, 4.4.9: the light that reaches `to` from `from`: shadow-casting
+ * surfaces in between multiply it by their filter; an opaque one stops it.
+ * Refraction does not bend shadow rays. */
 static rgb shadow_transmission(render_ctx *ctx, int light_index, vec3 from, vec3 to)
 {
-    rgb through = rgb_make(1.0, 1.0, 1.0);
     vec3 delta = vec3_sub(to, from);
     double distance = vec3_length(delta);
     ray r;
-    int surfaces, occluded;
-    hit h;
     ctx->stats.shadow_rays++;
     if (distance == 0.0)
-        return through;
+        return rgb_make(1.0, 1.0, 1.0);
     r.origin = from;
     r.direction = vec3_scale(delta, 1.0 / distance);
-    /* Most shadow rays meet an opaque surface or nothing: the any-hit
-     * search answers them without ordering the surfaces. */
-    occluded = scene_occluded(ctx->scene, &r, 0.0, distance, &ctx->shadow_cache[light_index], &ctx->geom);
-    if (occluded == 1)
-        return rgb_make(0.0, 0.0, 0.0);
-    if (occluded == 0)
-        return through;
-    for (surfaces = 0; surfaces < SHADOW_MAX_SURFACES; surfaces++) {
-        vec3 p, n;
-        if (!scene_intersect(ctx->scene, &r, 0.0, distance, &h, &ctx->geom))
-            return through;
-        if (h.object->casts_shadow) {
-            through = rgb_mul(through, h.object->texture->filter);
-            if (rgb_is_black(through))
-                return through;
-        }
-        /* Go on from just beyond the surface. */
-        p = hit_point(&h, &r);
-        n = hit_normal(&h, p);
-        r.origin = offset_ray_origin(p, n, r.direction, hit_point_error(&h, &r, p));
-        distance = vec3_dot(vec3_sub(to, r.origin), r.direction);
-        if (distance <= 0.0)
-            return through;
-    }
-    return rgb_make(0.0, 0.0, 0.0);
+    return scene_transmission(ctx->scene, &r, 0.0, distance, &ctx->shadow_cache[light_index], &ctx->geom);
 }
 
 /* The unshadowed part of a light seen from p: one shadow ray for a point
@@ -78,16 +48,18 @@ static rgb shadow_transmission(render_ctx *ctx, int light_index, vec3 from, vec3
 static rgb light_transmission(render_ctx *ctx, const light *l, int light_index, vec3 origin, uint64_t id)
 {
     rgb sum = rgb_make(0.0, 0.0, 0.0);
+    light_disc disc;
     int i, j, cells;
     if (l->softness == 0 || l->size <= 0.0)
         return shadow_transmission(ctx, light_index, origin, l->location);
     cells = l->softness + 1;
+    light_disc_facing(&disc, l->location, l->size, origin);
     for (j = 0; j < cells; j++) {
         for (i = 0; i < cells; i++) {
-            uint64_t sample = rng_hash4(id, (uint64_t)light_index, (uint64_t)(j * cells + i), 0);
-            double u = rng_unit(rng_hash2(sample, RNG_SOFT_SHADOW_U));
-            double v = rng_unit(rng_hash2(sample, RNG_SOFT_SHADOW_V));
-            vec3 target = soft_light_sample(l->location, l->size, origin, l->softness, i, j, l->jitter, u, v);
+            /* one hash gives both coordinates of the jitter */
+            uint64_t h = rng_hash4(id, (uint64_t)light_index, (uint64_t)(j * cells + i), RNG_SOFT_SHADOW);
+            double u = rng_unit_high(h), v = rng_unit_low(h);
+            vec3 target = light_disc_sample(&disc, l->softness, i, j, l->jitter, u, v);
             sum = rgb_add(sum, shadow_transmission(ctx, light_index, origin, target));
         }
     }

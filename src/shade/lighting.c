@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+#include "util/fp.h"
+
 double lambert_term(vec3 normal, vec3 to_light)
 {
     double c = vec3_dot(normal, to_light);
@@ -60,36 +62,45 @@ double fog_intensity(double distance, double fog_distance)
     return -expm1(-distance / fog_distance);
 }
 
-/* Shirley and Chiu's concentric map from [-1,1]^2 onto the unit disc. */
+/* Shirley and Chiu's concentric map from [-1,1]^2 onto the unit disc:
+ * r = a, phi = (pi/4) b/a when |a| > |b|, else r = b, phi = pi/2 - (pi/4)
+ * a/b. cos and sin of pi/2 - t are sin and cos of t, so only angles up to
+ * pi/4 are needed (fp_sincos_quarter, no libm call per shadow ray). */
 static void concentric_disc(double a, double b, double *x, double *y)
 {
-    double r, phi;
+    double s, c;
     if (a == 0.0 && b == 0.0) {
         *x = *y = 0.0;
         return;
     }
     if (fabs(a) > fabs(b)) {
-        r = a;
-        phi = (RL_PI / 4.0) * (b / a);
+        fp_sincos_quarter((RL_PI / 4.0) * (b / a), &s, &c);
+        *x = a * c;
+        *y = a * s;
     } else {
-        r = b;
-        phi = (RL_PI / 2.0) - (RL_PI / 4.0) * (a / b);
+        fp_sincos_quarter((RL_PI / 4.0) * (a / b), &s, &c);
+        *x = b * s;
+        *y = b * c;
     }
-    *x = r * cos(phi);
-    *y = r * sin(phi);
 }
 
-vec3 soft_light_sample(vec3 centre, double size, vec3 towards, int softness, int i, int j, double jitter, double u,
-                       double v)
+void light_disc_facing(light_disc *disc, vec3 centre, double size, vec3 towards)
 {
-    int cells = softness + 1;
-    double a = -1.0 + 2.0 * ((double)i + 0.5 + jitter * (u - 0.5)) / cells;
-    double b = -1.0 + 2.0 * ((double)j + 0.5 + jitter * (v - 0.5)) / cells;
     vec3 w = vec3_normalize(vec3_sub(towards, centre));
     vec3 helper = fabs(w.x) < 0.9 ? vec3_make(1.0, 0.0, 0.0) : vec3_make(0.0, 1.0, 0.0);
     vec3 e1 = vec3_normalize(vec3_cross(w, helper));
     vec3 e2 = vec3_cross(w, e1);
-    double x, y, radius = 0.5 * size;
+    disc->centre = centre;
+    disc->across = vec3_scale(e1, 0.5 * size);
+    disc->up = vec3_scale(e2, 0.5 * size);
+}
+
+vec3 light_disc_sample(const light_disc *disc, int softness, int i, int j, double jitter, double u, double v)
+{
+    int cells = softness + 1;
+    double a = -1.0 + 2.0 * ((double)i + 0.5 + jitter * (u - 0.5)) / cells;
+    double b = -1.0 + 2.0 * ((double)j + 0.5 + jitter * (v - 0.5)) / cells;
+    double x, y;
     concentric_disc(a, b, &x, &y);
-    return vec3_add(centre, vec3_add(vec3_scale(e1, x * radius), vec3_scale(e2, y * radius)));
+    return vec3_add(disc->centre, vec3_add(vec3_scale(disc->across, x), vec3_scale(disc->up, y)));
 }

@@ -43,12 +43,19 @@ int refract_direction(vec3 d, vec3 n, double eta, vec3 *out);
 /* 4.12.12: 1 - exp(-distance / fogdistance); 0 when fogdistance <= 0. */
 double fog_intensity(double distance, double fog_distance);
 
-/* 4.10.3: a point on a soft light's disc (diameter `size`, centre `centre`,
- * facing `towards`), for cell (i, j) of the (n+1) x (n+1) grid over the
- * disc, moved within its cell by jitter * (u - 0.5, v - 0.5) for u, v in
- * [0, 1). The square grid maps onto the disc with Shirley and Chiu's
- * concentric map (1997), which keeps cells equal in area. */
-vec3 soft_light_sample(vec3 centre, double size, vec3 towards, int softness, int i, int j, double jitter, double u,
-                       double v);
+/* 4.10.3: a soft light seen from a point: a disc of diameter `size`
+ * around the light's centre, facing the point. */
+typedef struct light_disc {
+    vec3 centre;
+    vec3 across, up; /* the disc's radius along two perpendicular directions */
+} light_disc;
+
+void light_disc_facing(light_disc *disc, vec3 centre, double size, vec3 towards);
+
+/* The point for cell (i, j) of the (n+1) x (n+1) grid over the disc,
+ * moved within its cell by jitter * (u - 0.5, v - 0.5) for u, v in [0, 1).
+ * The square grid maps onto the disc with Shirley and Chiu's concentric map
+ * (1997), which keeps the cells equal in area. */
+vec3 light_disc_sample(const light_disc *disc, int softness, int i, int j, double jitter, double u, double v);
 
 #endif

@@ -33,4 +33,16 @@ static inline double fp_next_down(double x) { return -fp_next_up(-x); }
 static inline double fp_max(double a, double b) { return a > b ? a : b; }
 static inline double fp_min(double a, double b) { return a < b ? a : b; }
 
+/* sin and cos of x for |x| <= pi/4, by their Taylor series to x^15 and
+ * x^14: within 3e-15 of the true values there, with no libm call, and the
+ * same bits on every platform (only + and *). */
+static inline void fp_sincos_quarter(double x, double *s, double *c)
+{
+    double x2 = x * x;
+    *s = x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
+         x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800.0 + x2 * (-1.0 / 1307674368000.0))))))));
+    *c = 1.0 + x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 +
+         x2 * (1.0 / 479001600.0 + x2 * (-1.0 / 87178291200.0)))))));
+}
+
 #endif

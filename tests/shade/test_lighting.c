@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "shade/lighting.h"
+#include "util/fp.h"
 #include "support.h"
 
 static vec3 unit(double x, double y, double z) { return vec3_normalize(vec3_make(x, y, z)); }
@@ -119,9 +120,11 @@ START_TEST(soft_light_samples_on_the_disc)
     int i, j, n = 4;
     double size = 2.0;
     vec3 sum = vec3_make(0, 0, 0);
+    light_disc disc;
+    light_disc_facing(&disc, centre, size, towards);
     for (j = 0; j <= n; j++) {
         for (i = 0; i <= n; i++) {
-            vec3 p = soft_light_sample(centre, size, towards, n, i, j, 0.0, 0.5, 0.5);
+            vec3 p = light_disc_sample(&disc, n, i, j, 0.0, 0.5, 0.5);
             vec3 d = vec3_sub(p, centre);
             /* in the plane facing the point, within the radius */
             ck_assert(fabs(d.z) < 1e-15);
@@ -132,12 +135,27 @@ START_TEST(soft_light_samples_on_the_disc)
     /* the jitter-free grid is symmetric about the centre */
     ck_assert(vec3_length(sum) < 1e-12);
     /* the middle cell of an odd grid is the centre */
-    ck_assert_vec3_near(soft_light_sample(centre, size, towards, 2, 1, 1, 0.0, 0.9, 0.1), 0, 0, 10, 1e-15);
+    ck_assert_vec3_near(light_disc_sample(&disc, 2, 1, 1, 0.0, 0.9, 0.1), 0, 0, 10, 1e-15);
+    /* the outer cells reach out to the rim: the corner cell's centre of a
+     * 2 x 2 grid is at (+-0.5, +-0.5) of the square, radius 0.5 on the disc */
+    ck_assert(fabs(vec3_length(vec3_sub(light_disc_sample(&disc, 1, 0, 0, 0.0, 0.5, 0.5), centre)) - 0.5) < 1e-15);
     /* jitter moves within the cell */
     {
-        vec3 a = soft_light_sample(centre, size, towards, 2, 1, 1, 1.0, 0.9, 0.1);
+        vec3 a = light_disc_sample(&disc, 2, 1, 1, 1.0, 0.9, 0.1);
         ck_assert(vec3_length(vec3_sub(a, centre)) > 0.0);
         ck_assert(vec3_length(vec3_sub(a, centre)) <= size / 3.0 * 0.5 * sqrt(2.0) + 1e-12);
+    }
+}
+END_TEST
+
+START_TEST(quarter_sincos_is_accurate)
+{
+    int i;
+    for (i = -1000; i <= 1000; i++) {
+        double x = (RL_PI / 4.0) * i / 1000.0, s, c;
+        fp_sincos_quarter(x, &s, &c);
+        ck_assert_msg(fabs(s - sin(x)) < 3e-15 && fabs(c - cos(x)) < 3e-15, "x = %.17g: %.17g %.17g", x, s - sin(x),
+                      c - cos(x));
     }
 }
 END_TEST
@@ -153,6 +171,7 @@ Suite *suite_lighting(void)
     tcase_add_test(tc, snell_at_known_angles);
     tcase_add_test(tc, fog_at_known_distances);
     tcase_add_test(tc, soft_light_samples_on_the_disc);
+    tcase_add_test(tc, quarter_sincos_is_accurate);
     suite_add_tcase(s, tc);
     return s;
 }
