@@ -4,6 +4,8 @@
  * the planes z = 0 and z = height. */
 #include "geom/cylinder.h"
 
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 
 /* The part of the canonical line inside the infinite cylinder. The
@@ -26,7 +28,10 @@ static int cylinder_side(vec3 o, vec3 d, double radius, chord *out)
     }
     closest_x = o.x - d.x * (b / a);
     closest_y = o.y - d.y * (b / a);
-    distance = sqrt(closest_x * closest_x + closest_y * closest_y); /* hypot is several times slower */
+    distance = closest_x * closest_x + closest_y * closest_y;
+    if (distance > radius * radius * (1.0 + 4.0 * DBL_EPSILON))
+        return 0; /* most lines miss: no root needed */
+    distance = sqrt(distance); /* hypot is several times slower */
     discriminant = a * ((radius - distance) * (radius + distance));
     if (!(discriminant >= 0.0))
         return 0;

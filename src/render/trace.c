@@ -53,13 +53,14 @@ static rgb light_transmission(render_ctx *ctx, const light *l, int light_index, 
     if (l->softness == 0 || l->size <= 0.0)
         return shadow_transmission(ctx, light_index, origin, l->location);
     cells = l->softness + 1;
-    light_disc_facing(&disc, l->location, l->size, origin);
+    light_disc_facing(&disc, l->location, l->size, l->softness, origin);
     for (j = 0; j < cells; j++) {
         for (i = 0; i < cells; i++) {
-            /* one hash gives both coordinates of the jitter */
-            uint64_t h = rng_hash4(id, (uint64_t)light_index, (uint64_t)(j * cells + i), RNG_SOFT_SHADOW);
+            /* one hash of (ray, light, cell) gives both coordinates of the jitter */
+            uint64_t key = ((uint64_t)light_index << 32 | (uint64_t)(j * cells + i)) ^ ((uint64_t)RNG_SOFT_SHADOW << 60);
+            uint64_t h = rng_hash2(id, key);
             double u = rng_unit_high(h), v = rng_unit_low(h);
-            vec3 target = light_disc_sample(&disc, l->softness, i, j, l->jitter, u, v);
+            vec3 target = light_disc_sample(&disc, i, j, l->jitter, u, v);
             sum = rgb_add(sum, shadow_transmission(ctx, light_index, origin, target));
         }
     }

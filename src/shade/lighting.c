@@ -84,7 +84,7 @@ static void concentric_disc(double a, double b, double *x, double *y)
     }
 }
 
-void light_disc_facing(light_disc *disc, vec3 centre, double size, vec3 towards)
+void light_disc_facing(light_disc *disc, vec3 centre, double size, int softness, vec3 towards)
 {
     vec3 w = vec3_normalize(vec3_sub(towards, centre));
     vec3 helper = fabs(w.x) < 0.9 ? vec3_make(1.0, 0.0, 0.0) : vec3_make(0.0, 1.0, 0.0);
@@ -93,13 +93,14 @@ void light_disc_facing(light_disc *disc, vec3 centre, double size, vec3 towards)
     disc->centre = centre;
     disc->across = vec3_scale(e1, 0.5 * size);
     disc->up = vec3_scale(e2, 0.5 * size);
+    disc->cells = softness + 1;
+    disc->cell = 2.0 / disc->cells;
 }
 
-vec3 light_disc_sample(const light_disc *disc, int softness, int i, int j, double jitter, double u, double v)
+vec3 light_disc_sample(const light_disc *disc, int i, int j, double jitter, double u, double v)
 {
-    int cells = softness + 1;
-    double a = -1.0 + 2.0 * ((double)i + 0.5 + jitter * (u - 0.5)) / cells;
-    double b = -1.0 + 2.0 * ((double)j + 0.5 + jitter * (v - 0.5)) / cells;
+    double a = -1.0 + disc->cell * ((double)i + 0.5 + jitter * (u - 0.5));
+    double b = -1.0 + disc->cell * ((double)j + 0.5 + jitter * (v - 0.5));
     double x, y;
     concentric_disc(a, b, &x, &y);
     return vec3_add(disc->centre, vec3_add(vec3_scale(disc->across, x), vec3_scale(disc->up, y)));

@@ -48,14 +48,16 @@ double fog_intensity(double distance, double fog_distance);
 typedef struct light_disc {
     vec3 centre;
     vec3 across, up; /* the disc's radius along two perpendicular directions */
+    int cells;       /* softness + 1 cells a side */
+    double cell;     /* a cell's side in [-1, 1]^2 */
 } light_disc;
 
-void light_disc_facing(light_disc *disc, vec3 centre, double size, vec3 towards);
+void light_disc_facing(light_disc *disc, vec3 centre, double size, int softness, vec3 towards);
 
 /* The point for cell (i, j) of the (n+1) x (n+1) grid over the disc,
  * moved within its cell by jitter * (u - 0.5, v - 0.5) for u, v in [0, 1).
  * The square grid maps onto the disc with Shirley and Chiu's concentric map
  * (1997), which keeps the cells equal in area. */
-vec3 light_disc_sample(const light_disc *disc, int softness, int i, int j, double jitter, double u, double v);
+vec3 light_disc_sample(const light_disc *disc, int i, int j, double jitter, double u, double v);
 
 #endif

@@ -121,10 +121,10 @@ START_TEST(soft_light_samples_on_the_disc)
     double size = 2.0;
     vec3 sum = vec3_make(0, 0, 0);
     light_disc disc;
-    light_disc_facing(&disc, centre, size, towards);
+    light_disc_facing(&disc, centre, size, n, towards);
     for (j = 0; j <= n; j++) {
         for (i = 0; i <= n; i++) {
-            vec3 p = light_disc_sample(&disc, n, i, j, 0.0, 0.5, 0.5);
+            vec3 p = light_disc_sample(&disc, i, j, 0.0, 0.5, 0.5);
             vec3 d = vec3_sub(p, centre);
             /* in the plane facing the point, within the radius */
             ck_assert(fabs(d.z) < 1e-15);
@@ -135,13 +135,17 @@ START_TEST(soft_light_samples_on_the_disc)
     /* the jitter-free grid is symmetric about the centre */
     ck_assert(vec3_length(sum) < 1e-12);
     /* the middle cell of an odd grid is the centre */
-    ck_assert_vec3_near(light_disc_sample(&disc, 2, 1, 1, 0.0, 0.9, 0.1), 0, 0, 10, 1e-15);
+    light_disc_facing(&disc, centre, size, 2, towards);
+    ck_assert_vec3_near(light_disc_sample(&disc, 1, 1, 0.0, 0.9, 0.1), 0, 0, 10, 1e-15);
     /* the outer cells reach out to the rim: the corner cell's centre of a
      * 2 x 2 grid is at (+-0.5, +-0.5) of the square, radius 0.5 on the disc */
-    ck_assert(fabs(vec3_length(vec3_sub(light_disc_sample(&disc, 1, 0, 0, 0.0, 0.5, 0.5), centre)) - 0.5) < 1e-15);
+    light_disc_facing(&disc, centre, size, 1, towards);
+    ck_assert(fabs(vec3_length(vec3_sub(light_disc_sample(&disc, 0, 0, 0.0, 0.5, 0.5), centre)) - 0.5) < 1e-15);
     /* jitter moves within the cell */
     {
-        vec3 a = light_disc_sample(&disc, 2, 1, 1, 1.0, 0.9, 0.1);
+        vec3 a;
+        light_disc_facing(&disc, centre, size, 2, towards);
+        a = light_disc_sample(&disc, 1, 1, 1.0, 0.9, 0.1);
         ck_assert(vec3_length(vec3_sub(a, centre)) > 0.0);
         ck_assert(vec3_length(vec3_sub(a, centre)) <= size / 3.0 * 0.5 * sqrt(2.0) + 1e-12);
     }
