@@ -33,3 +33,26 @@ target_compile_definitions(rl-fuzz-image PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_options(rl-fuzz-image PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(rl-fuzz-image PRIVATE raylab_image_fuzz)
 set_target_properties(rl-fuzz-image PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
+
+# The scene harness needs the whole library (parser, scene, geometry,
+# shading, renderer) instrumented the same way.
+get_target_property(raylab_core_sources raylab_core SOURCES)
+add_library(raylab_core_fuzz STATIC ${raylab_core_sources})
+target_include_directories(raylab_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(raylab_core_fuzz PRIVATE -Wall -Wextra -pedantic -ffp-contract=off ${raylab_fuzz_flags})
+target_compile_definitions(raylab_core_fuzz PRIVATE _POSIX_C_SOURCE=200809L RAYLAB_VERSION="${PROJECT_VERSION}")
+if(raylab_image_have_png)
+  target_compile_definitions(raylab_core_fuzz PRIVATE RAYLAB_HAVE_PNG=1)
+  target_link_libraries(raylab_core_fuzz PUBLIC PNG::PNG)
+endif()
+target_link_libraries(raylab_core_fuzz PUBLIC raylab_display ${MATH_LIBRARY})
+
+add_executable(rl-fuzz-scene ${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz_scene.c)
+target_include_directories(rl-fuzz-scene PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(rl-fuzz-scene PRIVATE -Wall -Wextra -pedantic -fsanitize=fuzzer,address,undefined
+                                             -fno-sanitize-recover=all -g)
+target_compile_definitions(rl-fuzz-scene PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_options(rl-fuzz-scene PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(rl-fuzz-scene PRIVATE raylab_core_fuzz)
+set_target_properties(rl-fuzz-scene PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)

@@ -25,7 +25,11 @@ endif()
 
 if(SDL2_FOUND AND TARGET SDL2::SDL2)
   target_sources(raylab_display PRIVATE sdl.c)
-  target_link_libraries(raylab_display PUBLIC SDL2::SDL2)
+  # Only SDL's headers: sdl.c loads the library itself when the display
+  # opens (dlopen), so renders without it do not pay for loading it.
+  get_target_property(sdl_includes SDL2::SDL2 INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(raylab_display PRIVATE ${sdl_includes})
+  target_link_libraries(raylab_display PUBLIC ${CMAKE_DL_LIBS})
   set_property(SOURCE display.c APPEND PROPERTY COMPILE_DEFINITIONS RAYLAB_DISPLAY_HAVE_SDL)
 endif()
 

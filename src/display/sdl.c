@@ -9,15 +9,79 @@
  * surface works with every driver, GPU or not.
  *
  * SDL keeps process-wide state of its own (SDL_Init); RayLab's part lives in
- * the struct. The video subsystem is started by open and stopped by close. */
+ * the struct. The video subsystem is started by open and stopped by close.
+ *
+ * libSDL2 is loaded with dlopen when the display opens, not linked: it
+ * brings some forty libraries with it, whose loading cost every render
+ * 6 ms of start-up whether it showed a window or not (docs/display.md).
+ * Its headers are still needed at build time. */
 #include "display_base.h"
 
 #include <SDL.h>
+#include <dlfcn.h>
 #include <stdlib.h>
 #include <string.h>
 
+/* The SDL functions this display calls, resolved from the library. */
+typedef struct sdl_api {
+    void *library;
+    int (*UpperBlit)(SDL_Surface *, const SDL_Rect *, SDL_Surface *, SDL_Rect *);
+    SDL_Surface *(*CreateRGBSurfaceWithFormat)(Uint32, int, int, int, Uint32);
+    SDL_Window *(*CreateWindow)(const char *, int, int, int, int, Uint32);
+    void (*Delay)(Uint32);
+    void (*DestroyWindow)(SDL_Window *);
+    void (*FreeSurface)(SDL_Surface *);
+    const char *(*GetCurrentVideoDriver)(void);
+    const char *(*GetError)(void);
+    Uint32 (*GetWindowID)(SDL_Window *);
+    SDL_Surface *(*GetWindowSurface)(SDL_Window *);
+    int (*InitSubSystem)(Uint32);
+    int (*PollEvent)(SDL_Event *);
+    void (*Quit)(void);
+    void (*QuitSubSystem)(Uint32);
+    SDL_bool (*SetHint)(const char *, const char *);
+    int (*UpdateWindowSurfaceRects)(SDL_Window *, const SDL_Rect *, int);
+    Uint32 (*WasInit)(Uint32);
+} sdl_api;
+
+/* ISO C has no conversion from dlsym's void * to a function pointer; the
+ * bytes are copied instead (POSIX guarantees they are the function's). */
+static int sdl_resolve(void *library, const char *name, void *function_pointer, size_t size)
+{
+    void *symbol = dlsym(library, name);
+    if (!symbol)
+        return -1;
+    memcpy(function_pointer, &symbol, size);
+    return 0;
+}
+
+#define SDL_RESOLVE(api, name) sdl_resolve((api)->library, "SDL_" #name, &(api)->name, sizeof (api)->name)
+
+static int sdl_load(sdl_api *api, rl_error *err)
+{
+    memset(api, 0, sizeof *api);
+    api->library = dlopen("libSDL2-2.0.so.0", RTLD_NOW | RTLD_LOCAL);
+    if (!api->library) {
+        rl_error_set(err, display_error_location(), "cannot load SDL2 (libSDL2-2.0.so.0): %s", dlerror());
+        return -1;
+    }
+    if (SDL_RESOLVE(api, UpperBlit) || SDL_RESOLVE(api, CreateRGBSurfaceWithFormat) || SDL_RESOLVE(api, CreateWindow) ||
+        SDL_RESOLVE(api, Delay) || SDL_RESOLVE(api, DestroyWindow) || SDL_RESOLVE(api, FreeSurface) ||
+        SDL_RESOLVE(api, GetCurrentVideoDriver) || SDL_RESOLVE(api, GetError) || SDL_RESOLVE(api, GetWindowID) ||
+        SDL_RESOLVE(api, GetWindowSurface) || SDL_RESOLVE(api, InitSubSystem) || SDL_RESOLVE(api, PollEvent) ||
+        SDL_RESOLVE(api, Quit) || SDL_RESOLVE(api, QuitSubSystem) || SDL_RESOLVE(api, SetHint) ||
+        SDL_RESOLVE(api, UpdateWindowSurfaceRects) || SDL_RESOLVE(api, WasInit)) {
+        rl_error_set(err, display_error_location(), "the SDL2 library lacks a function RayLab needs (SDL 2.0.5 or later)");
+        dlclose(api->library);
+        api->library = NULL;
+        return -1;
+    }
+    return 0;
+}
+
 typedef struct sdl_display {
     display base;
+    sdl_api sdl;
     SDL_Window *window;   /* NULL once the window is closed */
     Uint32 window_id;
     SDL_Surface *picture; /* every row shown so far, RGB24, black elsewhere */
@@ -34,21 +98,21 @@ static void sdl_present_rows(sdl_display *d, int y, int rows)
     if (!d->window)
         return;
     /* Asked for each time: SDL replaces it when the window changes. */
-    screen = SDL_GetWindowSurface(d->window);
+    screen = d->sdl.GetWindowSurface(d->window);
     if (!screen)
         return;
     area.x = 0;
     area.y = y;
     area.w = d->base.width;
     area.h = rows;
-    SDL_BlitSurface(d->picture, &area, screen, &area);
-    SDL_UpdateWindowSurfaceRects(d->window, &area, 1);
+    d->sdl.UpperBlit(d->picture, &area, screen, &area);
+    d->sdl.UpdateWindowSurfaceRects(d->window, &area, 1);
 }
 
 static void sdl_close_window(sdl_display *d)
 {
     if (d->window)
-        SDL_DestroyWindow(d->window);
+        d->sdl.DestroyWindow(d->window);
     d->window = NULL;
 }
 
@@ -96,7 +160,7 @@ static void sdl_handle_event(sdl_display *d, const SDL_Event *event, int *key_pr
 static void sdl_handle_pending_events(sdl_display *d, int *key_pressed)
 {
     SDL_Event event;
-    while (d->window && SDL_PollEvent(&event))
+    while (d->window && d->sdl.PollEvent(&event))
         sdl_handle_event(d, &event, key_pressed);
 }
 
@@ -105,11 +169,11 @@ static int sdl_start_video(sdl_display *d, rl_error *err)
     /* SDL would turn ctrl-c into an SDL_QUIT event; 3.2 wants ctrl-c to
      * interrupt RayLab, so the signals stay RayLab's. A long preview should
      * not keep the screensaver away either. */
-    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
-    SDL_SetHint(SDL_HINT_VIDEO_ALLOW_SCREENSAVER, "1");
-    if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
+    d->sdl.SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+    d->sdl.SetHint(SDL_HINT_VIDEO_ALLOW_SCREENSAVER, "1");
+    if (d->sdl.InitSubSystem(SDL_INIT_VIDEO) != 0) {
         rl_error_set(err, display_error_location(),
-                     "cannot start SDL video: %s (is DISPLAY or WAYLAND_DISPLAY set?)", SDL_GetError());
+                     "cannot start SDL video: %s (is DISPLAY or WAYLAND_DISPLAY set?)", d->sdl.GetError());
         return -1;
     }
     d->video_started = 1;
@@ -117,26 +181,26 @@ static int sdl_start_video(sdl_display *d, rl_error *err)
      * texture (software Mesa on a headless server); the driver's own
      * framebuffer (XShm) needs no GL and shows exactly the bytes given.
      * Other drivers (Wayland) keep SDL's choice: they may have no other. */
-    if (strcmp(SDL_GetCurrentVideoDriver(), "x11") == 0)
-        SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
+    if (strcmp(d->sdl.GetCurrentVideoDriver(), "x11") == 0)
+        d->sdl.SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
     return 0;
 }
 
 static int sdl_create_window(sdl_display *d, const char *title, rl_error *err)
 {
-    d->window = SDL_CreateWindow(title, SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, d->base.width,
+    d->window = d->sdl.CreateWindow(title, SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, d->base.width,
                                  d->base.height, SDL_WINDOW_SHOWN);
     if (!d->window) {
         rl_error_set(err, display_error_location(), "cannot create a %dx%d SDL window: %s",
-                     d->base.width, d->base.height, SDL_GetError());
+                     d->base.width, d->base.height, d->sdl.GetError());
         return -1;
     }
-    d->window_id = SDL_GetWindowID(d->window);
+    d->window_id = d->sdl.GetWindowID(d->window);
     /* SDL zeroes a new surface: black until rows arrive. */
-    d->picture = SDL_CreateRGBSurfaceWithFormat(0, d->base.width, d->base.height, 24, SDL_PIXELFORMAT_RGB24);
+    d->picture = d->sdl.CreateRGBSurfaceWithFormat(0, d->base.width, d->base.height, 24, SDL_PIXELFORMAT_RGB24);
     if (!d->picture) {
         rl_error_set(err, display_error_location(), "cannot make a %dx%d picture for the SDL display: %s",
-                     d->base.width, d->base.height, SDL_GetError());
+                     d->base.width, d->base.height, d->sdl.GetError());
         return -1;
     }
     return 0;
@@ -157,7 +221,7 @@ static display *sdl_open(int width, int height, const char *scene, rl_error *err
     d->base.width = width;
     d->base.height = height;
     display_format_title(scene, title, sizeof title);
-    if (sdl_start_video(d, err) != 0 || sdl_create_window(d, title, err) != 0) {
+    if (sdl_load(&d->sdl, err) != 0 || sdl_start_video(d, err) != 0 || sdl_create_window(d, title, err) != 0) {
         sdl_close(&d->base);
         return NULL;
     }
@@ -205,7 +269,7 @@ static void sdl_finish(display *base, int wait_for_user)
     while (d->window && !key_pressed) {
         sdl_handle_pending_events(d, &key_pressed);
         if (d->window && !key_pressed)
-            SDL_Delay(20);
+            d->sdl.Delay(20);
     }
 }
 
@@ -216,13 +280,15 @@ static void sdl_close(display *base)
         return;
     sdl_close_window(d);
     if (d->picture)
-        SDL_FreeSurface(d->picture);
+        d->sdl.FreeSurface(d->picture);
     if (d->video_started) {
-        SDL_QuitSubSystem(SDL_INIT_VIDEO);
+        d->sdl.QuitSubSystem(SDL_INIT_VIDEO);
         /* The last SDL user in the process also frees SDL's own state. */
-        if (SDL_WasInit(SDL_INIT_EVERYTHING) == 0)
-            SDL_Quit();
+        if (d->sdl.WasInit(SDL_INIT_EVERYTHING) == 0)
+            d->sdl.Quit();
     }
+    if (d->sdl.library)
+        dlclose(d->sdl.library);
     free(d);
 }
 

@@ -13,7 +13,7 @@ grep -q '"width": 320,' s.json || fail "width is not 320"
 grep -q '"rows_done": 240,' s.json || fail "rows_done is not 240"
 grep -q '"camera_rays": 76800,' s.json || fail "camera_rays is not 320 x 240"
 grep -q '"reflected_rays": 0,' s.json || fail "demo1 has no reflection"
-python3 -c "import json,sys; d=json.load(open('s.json')); sys.exit(0 if d['total_rays']==d['camera_rays']+d['shadow_rays'] else 1)" 2>/dev/null ||
+command -v python3 >/dev/null 2>&1 && ! python3 -c "import json,sys; d=json.load(open('s.json')); sys.exit(0 if d['total_rays']==d['camera_rays']+d['shadow_rays'] else 1)" &&
   fail "s.json is not valid JSON, or total_rays is not the sum"
 expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -fnone --stats
 expect_stderr "camera rays              76800  (1.00 per pixel)"

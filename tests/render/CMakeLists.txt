@@ -1,2 +1,3 @@
 raylab_add_suite(trace test_trace.c)
 raylab_add_suite(antialias test_antialias.c)
+raylab_add_suite(extremes test_extremes.c)
