@@ -131,10 +131,9 @@ class Texture:
         elif self.pattern == "checker":
             pigment = "pigment { checker color %s color %s }" % (pc(c0), pc(self.map[-1][1]))
         elif self.pattern in ("gradient", "circles", "rings"):
-            name = {"gradient": "gradient y", "circles": "onion", "rings": "cylindrical"}[self.pattern]
+            # rings are about RayLab's z axis, POV-Ray's y: its wood, turned
+            name = {"gradient": "gradient y", "circles": "onion", "rings": "wood rotate <90, 0, 0>"}[self.pattern]
             entries = " ".join("[%s color %s]" % (num(p), pc(c)) for p, c in self.map)
-            if self.pattern == "rings":
-                raise Unsupported("rings")
             pigment = "pigment { %s color_map { %s } }" % (name, entries)
         else:
             raise Unsupported("pattern " + self.pattern)
@@ -149,6 +148,7 @@ class Translator:
         self.r = Reader(text)
         self.out = []
         self.deftexture = Texture()
+        self.deftransform = mat_identity()
         self.globals = {"picwidth": 200, "picheight": 150, "recdepth": 10, "background": [0, 0, 0]}
         self.camera = {"location": [0, -10, 1], "viewpoint": [0, 0, 0], "aspect": [4, 3, 5]}
         self.lights = []
@@ -201,7 +201,7 @@ class Translator:
         self.end()
         return m
 
-    def shape(self, kind):
+    def shape(self, kind, top_level=True):
         """Returns the POV text of one object section (its opener is read)."""
         d = {}
         tex = None
@@ -218,8 +218,14 @@ class Translator:
                     d["r" + which] = self.r.number()
             elif k == "radius":
                 d[k] = self.r.vec() if kind == "ellipsoid" else self.r.number()
-            elif k == "offset":
+            elif k in ("offset", "height"):
                 d[k] = self.r.number()
+            elif k == "bounding":
+                # 4.8 bounding volumes only speed RayLab up; POV-Ray bounds by itself.
+                self.r.next()
+                while self.r.peek() != ":end":
+                    self.r.next()
+                self.end()
             elif k == "corners":
                 d.setdefault("corners", []).append([self.r.vec() for _ in range(3 if "triangle" in kind else 2)])
             elif k == "texture:":
@@ -235,10 +241,15 @@ class Translator:
             elif k in ("and", "or", "minus", "plus"):
                 children.append(k)
             elif k.endswith(":") and kind == "csg":
-                children.append(self.shape(k[:-1]))
+                shape = self.shape(k[:-1], top_level=False)
+                if children and children[-1] == "minus":
+                    shape = shape[:-1] + " inverse }"  # minus is and with the shape inverted (4.3)
+                children.append(shape)
             else:
                 raise Unsupported("%s keyword %s" % (kind, k))
         self.end()
+        if top_level:
+            m = mat_mul(self.deftransform, m)  # 4.7: after the object's own transforms
         body = self.primitive(kind, d, children)
         parts = [body]
         if kind != "csg":
@@ -260,6 +271,9 @@ class Translator:
             a, b = d.get("corners", [[[0, 0, 0], [1, 1, 1]]])[-1]
             return "box { %s, %s }" % (pv(a), pv(b))
         if kind == "cylinder":
+            start = d.get("start", [0, 0, 0])
+            if "height" in d:
+                d["end"] = [start[0], start[1], start[2] + d["height"]]
             return "cylinder { %s, %s, %s }" % (pv(d.get("start", [0, 0, 0])), pv(d.get("end", [0, 0, 1])),
                                                 num(d.get("radius", 1.0)))
         if kind == "cone":
@@ -280,9 +294,8 @@ class Translator:
             ops = [c for c in children if isinstance(c, str) and c in ("and", "or", "minus", "plus")]
             shapes = [c for c in children if not (isinstance(c, str) and c in ("and", "or", "minus", "plus"))]
             op = ops[0] if ops else "plus"
-            pov = {"and": "intersection", "minus": "difference", "or": "merge", "plus": "union"}[op]
-            if op in ("and", "minus") and len(set(ops)) > 1:
-                raise Unsupported("mixed and/minus")
+            # minus children carry "inverse" already: and and minus are both an intersection
+            pov = {"and": "intersection", "minus": "intersection", "or": "merge", "plus": "union"}[op]
             return "%s { %s }" % (pov, " ".join(shapes))
         raise Unsupported("shape " + kind)
 
@@ -319,6 +332,8 @@ class Translator:
             self.end()
         elif w == "deftexture:":
             self.deftexture = self.texture(self.deftexture)
+        elif w == "deftransform:":
+            self.deftransform = self.transform(self.deftransform)
         else:
             self.out.append(self.shape(w[:-1]))
 

@@ -72,8 +72,6 @@ static int sdl_load(sdl_api *api, rl_error *err)
         SDL_RESOLVE(api, Quit) || SDL_RESOLVE(api, QuitSubSystem) || SDL_RESOLVE(api, SetHint) ||
         SDL_RESOLVE(api, UpdateWindowSurfaceRects) || SDL_RESOLVE(api, WasInit)) {
         rl_error_set(err, display_error_location(), "the SDL2 library lacks a function RayLab needs (SDL 2.0.5 or later)");
-        dlclose(api->library);
-        api->library = NULL;
         return -1;
     }
     return 0;
@@ -287,8 +285,10 @@ static void sdl_close(display *base)
         if (d->sdl.WasInit(SDL_INIT_EVERYTHING) == 0)
             d->sdl.Quit();
     }
-    if (d->sdl.library)
-        dlclose(d->sdl.library);
+    /* The library stays loaded (no dlclose): SDL and what it loads (D-Bus)
+     * keep state that outlives SDL_Quit, and unloading it under them is not
+     * safe. dlopen of a loaded library is cheap, so a second open costs
+     * nothing. */
     free(d);
 }
 
