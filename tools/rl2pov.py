@@ -117,10 +117,12 @@ class Texture:
         self.reflect = [0, 0, 0]
         self.filter = [0, 0, 0]
         self.diffuse, self.ambient, self.phong, self.phongsize, self.ior = 0.8, 0.2, 0.3, 10.0, 1.0
+        self.matrix = mat_identity()
 
     def copy(self):
         t = Texture()
-        t.__dict__.update({k: (list(v) if isinstance(v, list) else v) for k, v in self.__dict__.items()})
+        t.__dict__.update({k: ([list(r) if isinstance(r, list) else r for r in v] if isinstance(v, list) else v)
+                           for k, v in self.__dict__.items()})
         return t
 
     def pov(self):
@@ -132,7 +134,9 @@ class Texture:
             pigment = "pigment { checker color %s color %s }" % (pc(c0), pc(self.map[-1][1]))
         elif self.pattern in ("gradient", "circles", "rings"):
             # rings are about RayLab's z axis, POV-Ray's y: its wood, turned
-            name = {"gradient": "gradient y", "circles": "onion", "rings": "wood rotate <90, 0, 0>"}[self.pattern]
+            # POV-Ray's wood is a triangle wave unless told: ramp_wave is RayLab's frac
+            name = {"gradient": "gradient y", "circles": "onion",
+                    "rings": "wood ramp_wave rotate <90, 0, 0>"}[self.pattern]
             entries = " ".join("[%s color %s]" % (num(p), pc(c)) for p, c in self.map)
             pigment = "pigment { %s color_map { %s } }" % (name, entries)
         else:
@@ -140,7 +144,8 @@ class Texture:
         finish = "finish { ambient %s diffuse %s phong %s phong_size %s reflection { %s } }" % (
             num(self.ambient), num(self.diffuse), num(self.phong), num(self.phongsize), pc(self.reflect))
         interior = " interior { ior %s }" % num(self.ior) if self.ior != 1.0 else ""
-        return "texture { %s %s }%s" % (pigment, finish, interior)
+        matrix = " " + pov_matrix(self.matrix) if self.matrix != mat_identity() else ""
+        return "texture { %s %s%s }%s" % (pigment, finish, matrix, interior)
 
 
 class Translator:
@@ -175,6 +180,8 @@ class Translator:
                 setattr(t, k, self.r.number())
             elif k == "default":
                 t = Texture()
+            elif k == "transform:":
+                t.matrix = self.transform(t.matrix)
             else:
                 raise Unsupported("texture keyword " + k)
         self.end()
