@@ -43,6 +43,7 @@ struct object {
     int casts_shadow;        /* 4.9.1 */
     int shadow_set;          /* noshadow/shadow written on this object */
     bounding_volume *bounding; /* 4.8, NULL when none */
+    double extent;           /* the world size of the shape, for error bounds; < 0 until prepared */
 };
 
 typedef struct light {

@@ -42,16 +42,23 @@ static inline double vec3_length(vec3 a) { return sqrt(vec3_dot(a, a)); }
 
 /* Unit vector along a; the zero vector stays zero. Uses hypot-style scaling so
  * that very small and very large vectors normalise without under/overflow. */
+static inline double vec3_max_abs(vec3 a)
+{
+    /* Plain comparisons, not fmax: this is on every ray's path. */
+    double x = fabs(a.x), y = fabs(a.y), z = fabs(a.z);
+    double m = x > y ? x : y;
+    return m > z ? m : z;
+}
+
 static inline vec3 vec3_normalize(vec3 a)
 {
-    double m = fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z)));
+    double m = vec3_max_abs(a);
     if (m == 0.0 || !isfinite(m))
         return m == 0.0 ? a : vec3_make(0.0, 0.0, 0.0);
     a = vec3_scale(a, 1.0 / m);
     return vec3_scale(a, 1.0 / sqrt(vec3_dot(a, a)));
 }
 
-static inline double vec3_max_abs(vec3 a) { return fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z))); }
 static inline vec3 vec3_min(vec3 a, vec3 b) { return vec3_make(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z)); }
 static inline vec3 vec3_max(vec3 a, vec3 b) { return vec3_make(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z)); }
 static inline vec3 vec3_abs(vec3 a) { return vec3_make(fabs(a.x), fabs(a.y), fabs(a.z)); }
