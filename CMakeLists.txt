@@ -20,6 +20,19 @@ option(RAYLAB_WITH_PNG "Use libpng for PNG output when it is found" ON)
 option(RAYLAB_WITH_X11 "Build the X11 display when libX11 is found" ON)
 option(RAYLAB_WITH_SDL "Build the SDL2 display when SDL2 is found" ON)
 option(RAYLAB_FUZZ "Build the libFuzzer harnesses in tools/fuzz (needs clang)" OFF)
+option(RAYLAB_LTO "Link-time optimisation in Release builds, where the compiler supports it" ON)
+
+# The tracer's hot path crosses files (a shape's test calls the shared root
+# finder); link-time optimisation inlines across them. It cannot change a
+# result: there is no fast-math and no contraction to reorder anything.
+if(RAYLAB_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT RAYLAB_SANITIZE AND NOT RAYLAB_FUZZ)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT raylab_ipo_supported OUTPUT raylab_ipo_output LANGUAGES C)
+  if(raylab_ipo_supported)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
+endif()
+add_feature_info(link-time-optimisation raylab_ipo_supported "inlining across files in Release builds")
 
 # Optional packages: never REQUIRED; feature_summary lists what was found.
 if(RAYLAB_WITH_PNG)

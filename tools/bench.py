@@ -200,8 +200,8 @@ class Bench:
         for scene in SCENES:
             flags = ["-ar3", "-at0.3"] if scene == "aa" else []
             pov_flags = ["+AM2", "+A0.3", "+R4"] if scene == "aa" else ["-A"]
-            ours = min(self.render(scene, "pov-match", flags)[0] for _ in range(3))
-            theirs = min(self.pov_render(scene, "plain", pov_flags)[0] for _ in range(3))
+            ours = min(self.render(scene, "pov-match", flags)[0] for _ in range(7))
+            theirs = min(self.pov_render(scene, "plain", pov_flags)[0] for _ in range(7))
             lines.append("| %s (%s) | %.3f | %.3f | %.2f |" % (scene, DESCRIPTIONS[scene], ours, theirs,
                                                                ours / theirs))
         lines += ["", "Anti-aliasing at level 3 / threshold 0.3 against POV-Ray's method 2 (+AM2 +A0.3 +R4), each "
