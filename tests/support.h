@@ -4,7 +4,10 @@
 
 #include <check.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
 
+#include "raylab/error.h"
 #include "raylab/vec3.h"
 
 /* Absolute path of a file in the source tree ("scenes/demo1.rl"). The
@@ -17,6 +20,45 @@ void remove_tree(const char *path);
 /* Reads a whole file; NULL when it cannot. *size receives the length. */
 unsigned char *read_whole_file(const char *path, size_t *size);
 int write_whole_file(const char *path, const void *data, size_t size);
+
+/* Deterministic pseudo-random draws for tests: the n-th draw of a seed is
+ * a hash of both (SplitMix64's finaliser), so every case is reproducible on
+ * its own; no rand(). */
+static inline uint64_t mix64(uint64_t x)
+{
+    x += UINT64_C(0x9e3779b97f4a7c15);
+    x = (x ^ (x >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
+    x = (x ^ (x >> 27)) * UINT64_C(0x94d049bb133111eb);
+    return x ^ (x >> 31);
+}
+
+typedef struct draw {
+    uint64_t seed, n;
+} draw;
+
+static inline double next_unit(draw *d) { return (double)(mix64(mix64(d->seed) ^ d->n++) >> 11) * 0x1p-53; }
+static inline double next_range(draw *d, double lo, double hi) { return lo + (hi - lo) * next_unit(d); }
+
+static inline vec3 next_in_cube(draw *d, double half)
+{
+    double x = next_range(d, -half, half), y = next_range(d, -half, half);
+    return vec3_make(x, y, next_range(d, -half, half));
+}
+
+/* Warnings captured for assertions: the last one, where, and how many. */
+typedef struct captured {
+    char message[RL_MESSAGE_MAX];
+    srcloc loc;
+    int count;
+} captured;
+
+static inline void capture_warning(void *user, srcloc loc, const char *message)
+{
+    captured *c = user;
+    snprintf(c->message, sizeof c->message, "%s", message);
+    c->loc = loc;
+    c->count++;
+}
 
 #define ck_assert_vec3_near(v, ex, ey, ez, tol)                                                           \
     do {                                                                                                   \

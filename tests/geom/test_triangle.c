@@ -11,23 +11,6 @@
 
 /* ---- a hash-based generator: no rand(), same numbers everywhere ---------- */
 
-static uint64_t mix64(uint64_t x)
-{
-    x += UINT64_C(0x9e3779b97f4a7c15);
-    x = (x ^ (x >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
-    x = (x ^ (x >> 27)) * UINT64_C(0x94d049bb133111eb);
-    return x ^ (x >> 31);
-}
-
-/* Uniform in [0, 1): the n-th number of stream `seed`. */
-static double hashed_unit(uint64_t seed, uint64_t n) { return (double)(mix64(mix64(seed) ^ n) >> 11) * 0x1p-53; }
-
-typedef struct draw {
-    uint64_t seed, n;
-} draw;
-
-static double next_unit(draw *d) { return hashed_unit(d->seed, d->n++); }
-static double next_range(draw *d, double lo, double hi) { return lo + (hi - lo) * next_unit(d); }
 
 static vec3 next_direction(draw *d)
 {

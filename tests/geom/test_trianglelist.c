@@ -14,26 +14,6 @@
 
 /* ---- a hash-based generator: no rand(), same numbers everywhere ---------- */
 
-static uint64_t mix64(uint64_t x)
-{
-    x += UINT64_C(0x9e3779b97f4a7c15);
-    x = (x ^ (x >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
-    x = (x ^ (x >> 27)) * UINT64_C(0x94d049bb133111eb);
-    return x ^ (x >> 31);
-}
-
-typedef struct draw {
-    uint64_t seed, n;
-} draw;
-
-static double next_unit(draw *d) { return (double)(mix64(mix64(d->seed) ^ d->n++) >> 11) * 0x1p-53; }
-static double next_range(draw *d, double lo, double hi) { return lo + (hi - lo) * next_unit(d); }
-static vec3 next_in_cube(draw *d, double half)
-{
-    double x = next_range(d, -half, half), y = next_range(d, -half, half);
-    return vec3_make(x, y, next_range(d, -half, half));
-}
-
 static vec3 next_direction(draw *d)
 {
     double z = next_range(d, -1.0, 1.0), phi = next_range(d, 0.0, 2.0 * RL_PI);
@@ -43,19 +23,6 @@ static vec3 next_direction(draw *d)
 
 /* ---- a warning sink that remembers ------------------------------------- */
 
-typedef struct captured {
-    char message[RL_MESSAGE_MAX];
-    srcloc loc;
-    int count;
-} captured;
-
-static void capture_warning(void *user, srcloc loc, const char *message)
-{
-    captured *c = user;
-    snprintf(c->message, sizeof c->message, "%s", message);
-    c->loc = loc;
-    c->count++;
-}
 
 static rl_diagnostics capturing(captured *c)
 {
