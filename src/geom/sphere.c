@@ -43,9 +43,19 @@ static int sphere_chord(const object *o, const ray *r, chord *out)
 
 static int sphere_intersect(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
 {
+    const sphere_shape *s = (const sphere_shape *)o;
+    ray local = ray_to_local(o, r);
+    vec3 oc = vec3_sub(local.origin, s->centre);
     chord c;
     (void)ctx;
-    return sphere_chord(o, r, &c) && chord_nearest_hit(&c, o, tmin, tmax, out);
+    /* A ray that starts outside and moves away has both roots behind it:
+     * no division, no root (the common case in a field of objects). */
+    if (tmin >= 0.0 && vec3_dot(oc, local.direction) > 0.0 && vec3_dot(oc, oc) > s->radius * s->radius)
+        return 0;
+    if (!sphere_line_chord(oc, local.direction, s->radius, &c.t_in, &c.t_out))
+        return 0;
+    c.part_in = c.part_out = 0;
+    return chord_nearest_hit(&c, o, tmin, tmax, out);
 }
 
 static int sphere_crossings(const object *o, const ray *r, crossing_list *out, geom_ctx *ctx)

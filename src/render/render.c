@@ -17,6 +17,7 @@
 
 #include "render/render_internal.h"
 #include "render/rng.h"
+#include "util/fp.h"
 
 void render_settings_from_globals(render_settings *rs, const globals *g)
 {
@@ -117,7 +118,7 @@ rgb render_trace_camera_ray(render_ctx *ctx, double x, double y)
 
 static unsigned char to_byte(double v)
 {
-    v = fmin(fmax(v, 0.0), 1.0); /* NaN becomes 0 */
+    v = fp_min(fp_max(v, 0.0), 1.0); /* NaN becomes 0 */
     return (unsigned char)(v * 255.0 + 0.5);
 }
 
@@ -179,7 +180,7 @@ static rgb grid_sample(render_ctx *ctx, long gx, int local_y, int y)
     return cell->color;
 }
 
-static double clamp_unit(double v) { return fmin(fmax(v, 0.0), 1.0); }
+static double clamp_unit(double v) { return fp_min(fp_max(v, 0.0), 1.0); }
 
 /* 4.12.7: the sum of the largest red, green and blue differences among the
  * four corners, of colours as they would be written (clamped to 0..1). */
@@ -193,8 +194,8 @@ double aa_corner_difference(const rgb corner[4])
         v[1] = clamp_unit(corner[i].g);
         v[2] = clamp_unit(corner[i].b);
         for (c = 0; c < 3; c++) {
-            lo[c] = fmin(lo[c], v[c]);
-            hi[c] = fmax(hi[c], v[c]);
+            lo[c] = fp_min(lo[c], v[c]);
+            hi[c] = fp_max(hi[c], v[c]);
         }
     }
     return (hi[0] - lo[0]) + (hi[1] - lo[1]) + (hi[2] - lo[2]);

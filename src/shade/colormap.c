@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "raylab/texture.h"
+#include "util/fp.h"
 
 /* The last entry whose position is <= index, or -1 when index lies before
  * the first entry. Binary search: maps may be long. Entries at equal
@@ -30,8 +31,8 @@ rgb colormap_lookup(const colormap *map, double index)
     int i;
     if (!map || map->count <= 0)
         return rgb_make(0.0, 0.0, 0.0);
-    /* Clamp to 0..1; fmax and fmin turn a NaN index into 0. */
-    index = fmin(fmax(index, 0.0), 1.0);
+    /* Clamp to 0..1; a NaN index becomes 0. */
+    index = fp_min(fp_max(index, 0.0), 1.0);
     i = entry_at_or_below(map, index);
     if (i < 0)
         return map->entries[0].color;
