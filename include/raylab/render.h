@@ -51,8 +51,4 @@ int render_row(render_ctx *ctx, int y, unsigned char *rgb_out, rl_error *err);
 /* Counters so far (intersection tests are gathered when called). */
 void render_ctx_stats(render_ctx *ctx, render_stats *out);
 
-/* The colour of a single ray from the camera through picture point (x, y)
- * in pixel units (0,0 = top-left corner of the picture); for tests. */
-rgb render_trace_camera_ray(render_ctx *ctx, double x, double y);
-
 #endif

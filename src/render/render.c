@@ -111,11 +111,6 @@ static rgb trace_through(render_ctx *ctx, double x, double y, uint64_t id)
     return trace_camera_ray(ctx, &r, id);
 }
 
-rgb render_trace_camera_ray(render_ctx *ctx, double x, double y)
-{
-    return trace_through(ctx, x, y, rng_hash2((uint64_t)(x * 1024.0), (uint64_t)(y * 1024.0)));
-}
-
 static unsigned char to_byte(double v)
 {
     v = fp_min(fp_max(v, 0.0), 1.0); /* NaN becomes 0 */

@@ -17,22 +17,7 @@
 #include "raylab/parser.h"
 #include "support.h"
 
-typedef struct warnings {
-    int count;
-    char last[RL_MESSAGE_MAX];
-    int line, column;
-} warnings;
-
-static void collect_warning(void *user, srcloc loc, const char *message)
-{
-    warnings *w = user;
-    w->count++;
-    w->line = loc.line;
-    w->column = loc.column;
-    snprintf(w->last, sizeof w->last, "%s", message);
-}
-
-static warnings last_warnings;
+static captured last_warnings;
 
 static scene *parse_ok(const char *text)
 {
@@ -41,7 +26,7 @@ static scene *parse_ok(const char *text)
     rl_diagnostics diag;
     memset(&diag, 0, sizeof diag);
     memset(&last_warnings, 0, sizeof last_warnings);
-    diag.warning = collect_warning;
+    diag.warning = capture_warning;
     diag.user = &last_warnings;
     ck_assert_msg(scene_parse_text("t.rl", text, strlen(text), &s, &diag, &err) == 0, "parse failed: %d:%d: %s\n%s",
                   err.loc.line, err.loc.column, err.message, text);
@@ -505,13 +490,13 @@ START_TEST(late_shape_keyword_warns)
     scene *s = parse_ok("Sphere:\n  texture: :end\n  radius 3\n:end" LIGHT);
     ck_assert(((const sphere_shape *)s->objects[0])->radius == 3.0);
     ck_assert_int_eq(last_warnings.count, 1);
-    ck_assert_int_eq(last_warnings.line, 3);
-    ck_assert_int_eq(last_warnings.column, 3);
-    ck_assert_ptr_nonnull(strstr(last_warnings.last, "shape keywords should come first"));
+    ck_assert_int_eq(last_warnings.loc.line, 3);
+    ck_assert_int_eq(last_warnings.loc.column, 3);
+    ck_assert_ptr_nonnull(strstr(last_warnings.message, "shape keywords should come first"));
     scene_free(s);
     s = parse_ok("Sphere: radius 1 radius 2 :end" LIGHT);
     ck_assert_int_eq(last_warnings.count, 1);
-    ck_assert_ptr_nonnull(strstr(last_warnings.last, "more than once"));
+    ck_assert_ptr_nonnull(strstr(last_warnings.message, "more than once"));
     scene_free(s);
     s = parse_ok("Globals: picwidth 10 picwidth 20 :end Sphere: :end" LIGHT);
     ck_assert_int_eq(s->globals.picwidth, 20);
