@@ -21,6 +21,36 @@ option(RAYLAB_WITH_X11 "Build the X11 display when libX11 is found" ON)
 option(RAYLAB_WITH_SDL "Build the SDL2 display when SDL2 is found" ON)
 option(RAYLAB_FUZZ "Build the libFuzzer harnesses in tools/fuzz (needs clang)" OFF)
 option(RAYLAB_LTO "Link-time optimisation in Release builds, where the compiler supports it" ON)
+set(RAYLAB_PLATFORM auto CACHE STRING "The platform layer (docs/portability.md): auto, posix or iso")
+set_property(CACHE RAYLAB_PLATFORM PROPERTY STRINGS auto posix iso)
+
+# Everything under src/ but src/platform/posix.c and the X11 and SDL displays
+# is ISO C99 and sees only the standard headers. The platform layer is POSIX
+# where the system has what it needs, and plain C99 otherwise (or on request).
+if(RAYLAB_PLATFORM STREQUAL "auto")
+  include(CheckSymbolExists)
+  set(CMAKE_REQUIRED_DEFINITIONS -D_POSIX_C_SOURCE=200809L)
+  check_symbol_exists(sigaction signal.h RAYLAB_HAVE_SIGACTION)
+  check_symbol_exists(mkstemp stdlib.h RAYLAB_HAVE_MKSTEMP)
+  check_symbol_exists(isatty unistd.h RAYLAB_HAVE_ISATTY)
+  check_symbol_exists(clock_gettime time.h RAYLAB_HAVE_CLOCK_GETTIME)
+  unset(CMAKE_REQUIRED_DEFINITIONS)
+  if(RAYLAB_HAVE_SIGACTION AND RAYLAB_HAVE_MKSTEMP AND RAYLAB_HAVE_ISATTY AND RAYLAB_HAVE_CLOCK_GETTIME)
+    set(RAYLAB_PLATFORM_USED posix)
+  else()
+    set(RAYLAB_PLATFORM_USED iso)
+  endif()
+elseif(RAYLAB_PLATFORM STREQUAL "posix" OR RAYLAB_PLATFORM STREQUAL "iso")
+  set(RAYLAB_PLATFORM_USED ${RAYLAB_PLATFORM})
+else()
+  message(FATAL_ERROR "RAYLAB_PLATFORM must be auto, posix or iso, not '${RAYLAB_PLATFORM}'")
+endif()
+message(STATUS "RayLab platform layer: ${RAYLAB_PLATFORM_USED}")
+if(RAYLAB_PLATFORM_USED STREQUAL "iso")
+  # The live displays are POSIX programs (poll, dlopen): only the null one.
+  set(RAYLAB_WITH_X11 OFF)
+  set(RAYLAB_WITH_SDL OFF)
+endif()
 
 # The tracer's hot path crosses files (a shape's test calls the shared root
 # finder); link-time optimisation inlines across them. It cannot change a
@@ -60,7 +90,10 @@ add_feature_info(unit-tests CHECK_FOUND "check-based unit tests")
 
 # Warnings and floating-point rules for every RayLab target.
 function(raylab_target_options target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -pedantic -ffp-contract=off)
+  # An undeclared function is an error in C99: with the standard headers in
+  # their strict mode, a POSIX call outside the platform layer fails here.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -pedantic -ffp-contract=off
+                                           -Werror=implicit-function-declaration)
   if(RAYLAB_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -69,7 +102,37 @@ function(raylab_target_options target)
                                              -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+  # 64-bit file offsets on 32-bit systems (glibc): an image may pass 2 GB.
+  target_compile_definitions(${target} PRIVATE _FILE_OFFSET_BITS=64)
+endfunction()
+
+# Tests and tools may use POSIX (pipes, temporary files, fork); the program
+# itself does so only through src/platform/posix.c.
+function(raylab_posix_target target)
+  raylab_target_options(${target})
   target_compile_definitions(${target} PRIVATE _POSIX_C_SOURCE=200809L)
+endfunction()
+
+# raylab_program_path(VAR target): how a test runs one of our programs. Built
+# for another machine (CMAKE_CROSSCOMPILING_EMULATOR, tools/portability), it
+# runs under the emulator through a small script in emulated/; CTest applies
+# the emulator itself only to a test's own command, not to the programs a
+# shell test starts.
+function(raylab_program_path var target)
+  if(NOT CMAKE_CROSSCOMPILING_EMULATOR)
+    set(${var} $<TARGET_FILE:${target}> PARENT_SCOPE)
+    return()
+  endif()
+  get_target_property(dir ${target} RUNTIME_OUTPUT_DIRECTORY)
+  if(NOT dir)
+    get_target_property(dir ${target} BINARY_DIR)
+  endif()
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "' '" emulator)
+  file(WRITE ${PROJECT_BINARY_DIR}/emulated.in/${target}
+       "#!/bin/sh\nexec '${emulator}' '${dir}/${target}${CMAKE_EXECUTABLE_SUFFIX}' \"$@\"\n")
+  file(COPY ${PROJECT_BINARY_DIR}/emulated.in/${target} DESTINATION ${PROJECT_BINARY_DIR}/emulated
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(${var} ${PROJECT_BINARY_DIR}/emulated/${target} PARENT_SCOPE)
 endfunction()
 
 add_subdirectory(src)

@@ -6,11 +6,16 @@ target_include_directories(raylab_core
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(raylab_core PUBLIC RAYLAB_VERSION="${PROJECT_VERSION}")
-find_library(MATH_LIBRARY m)
-if(MATH_LIBRARY)
-  target_link_libraries(raylab_core PUBLIC ${MATH_LIBRARY})
+# libm by name: the linker then takes the one of the target's word size
+# (-m32) or kind (-static), wherever the C library keeps it.
+include(CheckLibraryExists)
+check_library_exists(m sqrt "" RAYLAB_HAVE_LIBM)
+if(RAYLAB_HAVE_LIBM)
+  set(MATH_LIBRARY m CACHE INTERNAL "the math library, by name")
+  target_link_libraries(raylab_core PUBLIC m)
 endif()
 
+add_subdirectory(platform)
 add_subdirectory(util)
 add_subdirectory(parse)
 add_subdirectory(scene)

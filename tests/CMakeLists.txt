@@ -2,11 +2,31 @@
 # test so that `ctest -j` spreads them over the cores. Shell tests (command
 # line, golden images, errors) are registered by the folders beside them.
 
+if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.20)
+  set(raylab_byte_order ${CMAKE_C_BYTE_ORDER})
+else()
+  include(TestBigEndian)
+  test_big_endian(raylab_big_endian)
+  set(raylab_byte_order LITTLE_ENDIAN)
+  if(raylab_big_endian)
+    set(raylab_byte_order BIG_ENDIAN)
+  endif()
+endif()
+raylab_program_path(raylab_path raylab)
+set(raylab_tools_dir ${PROJECT_BINARY_DIR}/tools)
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  foreach(tool rl-imgdiff rl-join rl-convert)
+    raylab_program_path(unused ${tool})
+  endforeach()
+  set(raylab_tools_dir ${PROJECT_BINARY_DIR}/emulated)
+endif()
 set(RAYLAB_TEST_ENV
-  "RAYLAB=$<TARGET_FILE:raylab>"
+  "RAYLAB=${raylab_path}"
   "RAYLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   "RAYLAB_BUILD_DIR=${PROJECT_BINARY_DIR}"
-  "RAYLAB_TOOLS_DIR=${PROJECT_BINARY_DIR}/tools")
+  "RAYLAB_TOOLS_DIR=${raylab_tools_dir}"
+  "RAYLAB_PLATFORM=${RAYLAB_PLATFORM_USED}"
+  "RAYLAB_TARGET_BYTE_ORDER=${raylab_byte_order}")
 
 set_property(GLOBAL PROPERTY RAYLAB_TEST_SOURCES "")
 set_property(GLOBAL PROPERTY RAYLAB_TEST_SUITES "")
@@ -27,7 +47,7 @@ function(raylab_add_shell_test name script)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RAYLAB_TEST_ENV}" SKIP_RETURN_CODE 77)
 endfunction()
 
-foreach(dir parse scene geom shade render image display app cli golden corpus)
+foreach(dir parse scene geom shade render image display app cli golden corpus portability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
@@ -55,7 +75,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different
   ${CMAKE_CURRENT_BINARY_DIR}/suites.inc.new ${CMAKE_CURRENT_BINARY_DIR}/suites.inc)
 
 add_executable(raylab_tests main.c support.c ${test_sources})
-raylab_target_options(raylab_tests)
+raylab_posix_target(raylab_tests)
 target_include_directories(raylab_tests PRIVATE
   ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(raylab_tests PRIVATE
@@ -67,3 +87,8 @@ foreach(suite ${auto_suites})
   add_test(NAME unit.${suite} COMMAND raylab_tests ${suite})
   set_tests_properties(unit.${suite} PROPERTIES ENVIRONMENT "${RAYLAB_TEST_ENV}")
 endforeach()
+
+raylab_program_path(raylab_tests_path raylab_tests)
+add_test(NAME unit.locale COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/parse/with_comma_locale.sh
+         ${raylab_tests_path} locale)
+set_tests_properties(unit.locale PROPERTIES ENVIRONMENT "${RAYLAB_TEST_ENV}" SKIP_RETURN_CODE 77)

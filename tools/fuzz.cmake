@@ -15,7 +15,9 @@ endif()
 set(raylab_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g)
 get_property(raylab_image_sources GLOBAL PROPERTY RAYLAB_IMAGE_SOURCES)
-add_library(raylab_image_fuzz STATIC ${raylab_image_sources} ${PROJECT_SOURCE_DIR}/src/util/error.c)
+get_property(raylab_platform_source GLOBAL PROPERTY RAYLAB_PLATFORM_SOURCE)
+add_library(raylab_image_fuzz STATIC ${raylab_image_sources} ${raylab_platform_source}
+                                     ${PROJECT_SOURCE_DIR}/src/util/error.c)
 target_include_directories(raylab_image_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/include
                                              PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(raylab_image_fuzz PRIVATE -Wall -Wextra -pedantic -ffp-contract=off ${raylab_fuzz_flags})

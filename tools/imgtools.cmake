@@ -3,7 +3,7 @@
 #   rl-join     join strips rendered separately into one image
 #   rl-convert  convert between the formats RayLab reads and writes
 add_library(raylab_imgtools_common STATIC ${CMAKE_CURRENT_LIST_DIR}/imgtools_common.c)
-raylab_target_options(raylab_imgtools_common)
+raylab_posix_target(raylab_imgtools_common)
 target_link_libraries(raylab_imgtools_common PUBLIC raylab_core)
 
 foreach(tool imgdiff:rl-imgdiff stripjoin:rl-join imgconv:rl-convert)
@@ -11,7 +11,7 @@ foreach(tool imgdiff:rl-imgdiff stripjoin:rl-join imgconv:rl-convert)
   list(GET parts 0 source)
   list(GET parts 1 name)
   add_executable(${name} ${CMAKE_CURRENT_LIST_DIR}/${source}.c)
-  raylab_target_options(${name})
+  raylab_posix_target(${name})
   target_link_libraries(${name} PRIVATE raylab_imgtools_common)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
 endforeach()

@@ -14,18 +14,18 @@ int raylab_main(int argc, char **argv);
 /* ---- output files that never destroy an earlier image ----
  * Rows go to a temporary file beside the target, renamed into place when
  * the render completes or is interrupted; a failure leaves the target as
- * it was. */
+ * it was. The target's name is not copied: errors point at it, so it must
+ * outlive the output_file (it is the command line's). */
 typedef struct output_file {
-    char *target;
+    const char *target;
     char *temp;
     FILE *file;
     image_writer *writer;
 } output_file;
 
-/* `temp_path_out` (may be NULL) receives the temporary file's name for the
- * signal handler; it must hold `temp_path_size` bytes. */
-int output_open(output_file *o, const char *target, image_format format, int width, int height,
-                char *temp_path_out, size_t temp_path_size, rl_error *err);
+/* Opens a temporary file beside target (o->temp names it) and starts the
+ * image in it. */
+int output_open(output_file *o, const char *target, image_format format, int width, int height, rl_error *err);
 int output_write_row(output_file *o, const unsigned char *rgb, rl_error *err);
 /* Completes the image with `rows` rows and renames it into place. */
 int output_commit(output_file *o, int rows, rl_error *err);
@@ -39,7 +39,6 @@ typedef struct progress {
     int rows_total;
 } progress;
 
-double app_seconds_now(void); /* monotonic */
 double app_cpu_seconds(void);
 void progress_start(progress *p, int enabled, int rows_total);
 void progress_update(progress *p, int rows_done);

@@ -7,24 +7,8 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include "util/grow.h"
-
-/* "dir/name.tga" -> "dir/.name.tga.raylab-XXXXXX" */
-static char *temp_template(const char *target)
-{
-    const char *slash = strrchr(target, '/');
-    size_t dir_length = slash ? (size_t)(slash - target) + 1 : 0;
-    const char *base = target + dir_length;
-    size_t n = strlen(target) + 32;
-    char *t = malloc(n);
-    if (!t)
-        return NULL;
-    snprintf(t, n, "%.*s.%s.raylab-XXXXXX", (int)dir_length, target, base);
-    return t;
-}
+#include "platform/platform.h"
 
 static int fail_target(rl_error *err, const char *target, const char *what)
 {
@@ -32,42 +16,19 @@ static int fail_target(rl_error *err, const char *target, const char *what)
     return -1;
 }
 
-int output_open(output_file *o, const char *target, image_format format, int width, int height,
-                char *temp_path_out, size_t temp_path_size, rl_error *err)
+int output_open(output_file *o, const char *target, image_format format, int width, int height, rl_error *err)
 {
-    struct stat st;
-    mode_t mask;
-    int fd;
     memset(o, 0, sizeof *o);
-    if (stat(target, &st) == 0 && S_ISDIR(st.st_mode)) {
+    if (platform_is_directory(target)) {
         rl_error_set(err, srcloc_file(target), "the output is a directory");
         return -1;
     }
-    o->target = rl_strdup(target);
-    o->temp = temp_template(target);
-    if (!o->target || !o->temp) {
-        output_discard(o);
-        rl_error_set(err, srcloc_file(target), "out of memory");
-        return -1;
-    }
-    fd = mkstemp(o->temp);
-    if (fd < 0) {
-        free(o->temp);
-        o->temp = NULL;
-        output_discard(o);
-        return fail_target(err, target, "cannot create the output file");
-    }
-    if (temp_path_out && strlen(o->temp) < temp_path_size)
-        memcpy(temp_path_out, o->temp, strlen(o->temp) + 1);
-    /* mkstemp makes the file private; give it the usual mode. */
-    mask = umask(0);
-    umask(mask);
-    fchmod(fd, (mode_t)(0666 & ~mask));
-    o->file = fdopen(fd, "w+b");
+    o->target = target;
+    o->file = platform_create_temp_beside(target, &o->temp);
     if (!o->file) {
-        close(fd);
+        fail_target(err, target, "cannot create the output file");
         output_discard(o);
-        return fail_target(err, target, "cannot create the output file");
+        return -1;
     }
     o->writer = image_writer_begin(format, image_sink_file(o->file), width, height, err);
     if (!o->writer) {
@@ -96,7 +57,7 @@ int output_commit(output_file *o, int rows, rl_error *err)
         output_discard(o);
         return -1;
     }
-    if (fflush(o->file) != 0 || fsync(fileno(o->file)) != 0) {
+    if (platform_sync_file(o->file) != 0) {
         fail_target(err, o->target, "cannot write the output file");
         output_discard(o);
         return -1;
@@ -128,6 +89,5 @@ void output_discard(output_file *o)
     if (o->temp)
         remove(o->temp);
     free(o->temp);
-    free(o->target);
     memset(o, 0, sizeof *o);
 }

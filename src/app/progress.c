@@ -6,20 +6,14 @@
 #include <time.h>
 
 #include "geom/shape.h"
-
-double app_seconds_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
-}
+#include "platform/platform.h"
 
 double app_cpu_seconds(void) { return (double)clock() / CLOCKS_PER_SEC; }
 
 void progress_start(progress *p, int enabled, int rows_total)
 {
     p->enabled = enabled;
-    p->start = app_seconds_now();
+    p->start = platform_seconds();
     p->last_shown = -1.0;
     p->rows_total = rows_total;
     progress_update(p, 0);
@@ -40,7 +34,7 @@ void progress_update(progress *p, int rows_done)
     char spent[32], left[32];
     if (!p->enabled)
         return;
-    now = app_seconds_now();
+    now = platform_seconds();
     if (rows_done < p->rows_total && p->last_shown >= 0.0 && now - p->last_shown < 0.2)
         return;
     p->last_shown = now;

@@ -4,10 +4,10 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "app/app.h"
 #include "geom/world.h"
+#include "platform/platform.h"
 #include "raylab/display.h"
 #include "raylab/options.h"
 #include "raylab/parser.h"
@@ -15,30 +15,7 @@
 /* ---- ctrl-c (3.2) ----
  * The first SIGINT asks the render to stop after the current row; the
  * second exits at once, removing the temporary file so that any earlier
- * image stays as it was. Only async-signal-safe calls in the handler. */
-static volatile sig_atomic_t interrupt_count;
-static char interrupt_temp_path[4096];
-
-static void on_interrupt(int signal_number)
-{
-    (void)signal_number;
-    interrupt_count++;
-    if (interrupt_count >= 2) {
-        if (interrupt_temp_path[0])
-            unlink(interrupt_temp_path);
-        _exit(EXIT_RAYLAB_INTERRUPTED);
-    }
-}
-
-static void install_interrupt_handler(void)
-{
-    struct sigaction action;
-    memset(&action, 0, sizeof action);
-    action.sa_handler = on_interrupt;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, NULL);
-}
-
+ * image stays as it was (platform/platform.h). */
 /* ---- the job: what to render where ---- */
 
 typedef struct job {
@@ -138,11 +115,18 @@ static int job_setup(job *j, rl_error *err, int *status)
     if (check_output(j, err, status) != 0)
         return -1;
     if (j->display_mode != 0 && !display_find(j->display_mode)) {
-        char why[256];
+        char why[256], warning[320];
         display_unavailable_message(j->display_mode, why, sizeof why);
-        rl_error_set(err, j->opts->has_display ? srcloc_file("raylab") : j->scene->globals.display_loc, "%s", why);
-        *status = j->opts->has_display ? EXIT_RAYLAB_USAGE : EXIT_RAYLAB_ERROR;
-        return -1;
+        if (j->opts->has_display) {
+            rl_error_set(err, srcloc_file("raylab"), "%s", why);
+            *status = EXIT_RAYLAB_USAGE;
+            return -1;
+        }
+        /* A scene's Globals asking for a display this build lacks is a
+         * warning, as when the display cannot open (open_display). */
+        snprintf(warning, sizeof warning, "%s; rendering without the display", why);
+        rl_diagnostics_print_to_stderr(NULL, j->scene->globals.display_loc, warning);
+        j->display_mode = 0;
     }
     return 0;
 }
@@ -187,7 +171,7 @@ static int resume_rows(run_state *st, rl_error *err, int *complete)
     image_reader *reader;
     int rows, width, total = j->row_end - j->row_begin, y;
     *complete = 0;
-    if (access(target, F_OK) != 0) {
+    if (!platform_path_exists(target)) {
         fprintf(stderr, "raylab: %s does not exist yet: rendering it whole\n", target);
         return 0;
     }
@@ -224,7 +208,7 @@ static int render_rows(run_state *st, rl_error *err)
     job *j = st->job;
     int y;
     for (y = j->row_begin + st->rows_done; y < j->row_end; y++) {
-        if (interrupt_count)
+        if (platform_interrupt_count())
             break;
         if (render_row(st->ctx, y, st->row, err) != 0)
             return -1;
@@ -245,14 +229,14 @@ static void report(run_state *st, double started, double cpu_started)
     run_summary summary;
     render_stats stats;
     rl_error err;
-    int on_terminal = isatty(STDERR_FILENO);
+    int on_terminal = platform_stderr_is_terminal();
     summary.width = j->settings.width;
     summary.height = j->settings.height;
     summary.rows_total = j->row_end - j->row_begin;
     summary.rows_done = st->rows_done;
-    summary.seconds = app_seconds_now() - started;
+    summary.seconds = platform_seconds() - started;
     summary.cpu_seconds = app_cpu_seconds() - cpu_started;
-    summary.interrupted = interrupt_count != 0;
+    summary.interrupted = platform_interrupt_count() != 0;
     render_ctx_stats(st->ctx, &stats);
     if (j->opts->print_stats || (on_terminal && j->opts->progress != 0))
         stats_print(stderr, &summary, &stats);
@@ -265,7 +249,7 @@ static int finish_output(run_state *st, rl_error *err)
     job *j = st->job;
     int total = j->row_end - j->row_begin;
     if (!st->has_output)
-        return interrupt_count ? EXIT_RAYLAB_INTERRUPTED : EXIT_RAYLAB_OK;
+        return platform_interrupt_count() ? EXIT_RAYLAB_INTERRUPTED : EXIT_RAYLAB_OK;
     if (st->rows_done == 0) {
         output_discard(&st->out);
         fprintf(stderr, "raylab: interrupted before the first row was finished; %s was not written\n", j->opts->output);
@@ -287,7 +271,7 @@ static int run_job(job *j, rl_error *err)
 {
     run_state st;
     int status = EXIT_RAYLAB_ERROR, complete = 0;
-    double started = app_seconds_now(), cpu_started = app_cpu_seconds();
+    double started = platform_seconds(), cpu_started = app_cpu_seconds();
     memset(&st, 0, sizeof st);
     st.job = j;
     st.row = malloc((size_t)j->settings.width * 3);
@@ -301,9 +285,10 @@ static int run_job(job *j, rl_error *err)
     }
     if (j->format != IMAGE_FORMAT_NONE) {
         if (output_open(&st.out, j->opts->output, j->format, j->settings.width, j->row_end - j->row_begin,
-                        interrupt_temp_path, sizeof interrupt_temp_path, err) != 0)
+                        err) != 0)
             goto failed;
         st.has_output = 1;
+        platform_interrupt_set_temp(st.out.temp);
         if (j->opts->resume && resume_rows(&st, err, &complete) != 0)
             goto failed;
         if (complete) {
@@ -315,7 +300,7 @@ static int run_job(job *j, rl_error *err)
     }
     if (open_display(&st, err) != 0)
         goto failed;
-    progress_start(&st.progress, j->opts->progress > 0 || (j->opts->progress < 0 && isatty(STDERR_FILENO)),
+    progress_start(&st.progress, j->opts->progress > 0 || (j->opts->progress < 0 && platform_stderr_is_terminal()),
                    j->row_end - j->row_begin);
     if (render_rows(&st, err) != 0)
         goto failed;
@@ -323,12 +308,12 @@ static int run_job(job *j, rl_error *err)
     display_sync(st.display);
     progress_finish(&st.progress);
     status = finish_output(&st, err);
-    interrupt_temp_path[0] = '\0';
+    platform_interrupt_set_temp(NULL);
     report(&st, started, cpu_started);
     if (st.display) {
-        if (j->opts->display_wait && !interrupt_count && isatty(STDERR_FILENO))
+        if (j->opts->display_wait && !platform_interrupt_count() && platform_stderr_is_terminal())
             fprintf(stderr, "raylab: done; press a key in the window (or close it) to exit\n");
-        display_finish(st.display, j->opts->display_wait && !interrupt_count);
+        display_finish(st.display, j->opts->display_wait && !platform_interrupt_count());
         display_close(st.display);
     }
     goto done;
@@ -338,7 +323,7 @@ failed:
         output_discard(&st.out);
     display_close(st.display);
 done:
-    interrupt_temp_path[0] = '\0';
+    platform_interrupt_set_temp(NULL);
     render_ctx_free(st.ctx);
     free(st.row);
     return status;
@@ -382,7 +367,7 @@ int raylab_main(int argc, char **argv)
         scene_free(j.scene);
         return status;
     }
-    install_interrupt_handler();
+    platform_interrupt_install();
     status = run_job(&j, &err);
     scene_free(j.scene);
     return status;

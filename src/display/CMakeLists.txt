@@ -8,6 +8,7 @@ target_include_directories(raylab_display PRIVATE ${PROJECT_SOURCE_DIR}/include)
 
 if(X11_FOUND)
   target_sources(raylab_display PRIVATE x11.c)
+  set_property(SOURCE x11.c APPEND PROPERTY COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
   target_link_libraries(raylab_display PUBLIC X11::X11)
   set_property(SOURCE display.c APPEND PROPERTY COMPILE_DEFINITIONS RAYLAB_DISPLAY_HAVE_X11)
   # libX11 1.8 added XSetIOErrorExitHandler, which lets the display survive a
@@ -25,6 +26,7 @@ endif()
 
 if(SDL2_FOUND AND TARGET SDL2::SDL2)
   target_sources(raylab_display PRIVATE sdl.c)
+  set_property(SOURCE sdl.c APPEND PROPERTY COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
   # Only SDL's headers: sdl.c loads the library itself when the display
   # opens (dlopen), so renders without it do not pay for loading it.
   get_target_property(sdl_includes SDL2::SDL2 INTERFACE_INCLUDE_DIRECTORIES)

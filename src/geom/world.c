@@ -7,7 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
+#include "platform/platform.h"
 
 #include "geom/bvh.h"
 #include "util/fp.h"
@@ -30,13 +30,6 @@ struct scene_geometry {
 /* Objects differ in cost, but a box test and a simple object test cost
  * about the same; small leaves suit scenes of simple shapes. */
 static const bvh_build_options world_bvh_options = {4, 1.0, 1.0};
-
-static double seconds_now(void)
-{
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
-}
 
 /* 4.8: the user's bounding volume "must surround the visible shape
  * fully", so the world may use its box as well: a bounded plane is then
@@ -134,20 +127,20 @@ static int sort_objects(scene *s, scene_geometry *g, bbox *boxes, const world_op
 static int build_world(scene *s, scene_geometry *g, const world_options *options, rl_diagnostics *diag, rl_error *err)
 {
     bbox *boxes = malloc((s->object_count > 0 ? (size_t)s->object_count : 1) * sizeof *boxes);
-    double start = seconds_now(), prepared;
+    double start = platform_seconds(), prepared;
     int status = -1;
     if (!boxes) {
         rl_error_set(err, srcloc_file(s->file), "out of memory preparing %d objects", s->object_count);
         return -1;
     }
     if (sort_objects(s, g, boxes, options, diag, err) == 0) {
-        prepared = seconds_now();
+        prepared = platform_seconds();
         status = bvh_build(&g->hierarchy, boxes, g->bounded_count, &world_bvh_options);
         if (status != 0)
             rl_error_set(err, srcloc_file(s->file), "out of memory building the hierarchy of %d objects",
                          g->bounded_count);
         g->stats.prepare_seconds = prepared - start;
-        g->stats.build_seconds = seconds_now() - prepared;
+        g->stats.build_seconds = platform_seconds() - prepared;
     }
     free(boxes);
     return status;

@@ -2,13 +2,14 @@
 #include "image/image_private.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/types.h>
+
+#include "platform/platform.h"
 
 int image_source_open_file(image_source *source, const char *path, rl_error *err)
 {
-    struct stat info;
+    unsigned long long size;
     FILE *file = fopen(path, "rb");
     memset(source, 0, sizeof *source);
     source->name = path;
@@ -17,13 +18,13 @@ int image_source_open_file(image_source *source, const char *path, rl_error *err
         return -1;
     }
     /* The size bounds what a header may promise; a pipe has none. */
-    if (fstat(fileno(file), &info) != 0 || !S_ISREG(info.st_mode)) {
+    if (platform_regular_file_size(file, &size) != 0) {
         rl_error_set(err, srcloc_file(path), "cannot read the image: it is not a regular file");
         fclose(file);
         return -1;
     }
     source->file = file;
-    source->size = (unsigned long long)info.st_size;
+    source->size = size;
     return 0;
 }
 
@@ -72,11 +73,26 @@ int image_source_read_byte(image_source *source)
     return c;
 }
 
+/* fseek takes a long, which may be 32 bits: longer distances are taken in
+ * steps from the start (a binary stream may seek relative to where it is). */
+static int seek_from_start(FILE *file, unsigned long long position)
+{
+    if (fseek(file, 0, SEEK_SET) != 0)
+        return -1;
+    while (position > 0) {
+        long step = position > (unsigned long long)LONG_MAX ? LONG_MAX : (long)position;
+        if (fseek(file, step, SEEK_CUR) != 0)
+            return -1;
+        position -= (unsigned long long)step;
+    }
+    return 0;
+}
+
 int image_source_seek(image_source *source, unsigned long long position)
 {
     if (position > source->size)
         return -1;
-    if (source->file && fseeko(source->file, (off_t)position, SEEK_SET) != 0)
+    if (source->file && seek_from_start(source->file, position) != 0)
         return -1;
     source->position = position;
     return 0;

@@ -226,6 +226,10 @@ static const double exact_powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5, 
 static int convert_fast(const decimal *d, double *value)
 {
     double m;
+    /* Where arithmetic is carried in a wider format (x87: FLT_EVAL_METHOD
+     * 2), the product would be rounded twice, so strtod does it all. */
+    if (FLT_EVAL_METHOD != 0)
+        return -1;
     if (d->truncated || d->mantissa > ((uint64_t)1 << 53) || d->exponent < -22 || d->exponent > 22)
         return -1;
     m = (double)d->mantissa;
@@ -233,23 +237,32 @@ static int convert_fast(const decimal *d, double *value)
     return 0;
 }
 
-/* Everything else goes to strtod with the "C" locale installed for this
- * thread only, so the program's locale never changes what a number means. */
-static int convert_with_c_locale(const char *s, size_t n, double *value)
+/* Everything else goes to strtod, which rounds correctly but reads the
+ * decimal point of the program's locale (LC_NUMERIC). The token has 4.1's
+ * syntax, checked by scan_decimal, so its one '.' is replaced by that
+ * locale's decimal point: the number means the same in every locale. */
+static int convert_with_strtod(const char *s, size_t n, double *value)
 {
-    char buffer[LEXER_MAX_TOKEN + 1];
-    locale_t c_locale, previous;
+    char buffer[LEXER_MAX_TOKEN + 16];
+    const char *point = localeconv()->decimal_point;
+    size_t point_length = point && point[0] ? strlen(point) : 0;
+    size_t i, out = 0;
+    if (point_length == 0 || point_length > 8) {
+        point = ".";
+        point_length = 1;
+    }
     if (n > LEXER_MAX_TOKEN)
         return -1;
-    memcpy(buffer, s, n);
-    buffer[n] = '\0';
-    c_locale = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
-    if (c_locale == (locale_t)0)
-        return -1;
-    previous = uselocale(c_locale);
+    for (i = 0; i < n; i++) {
+        if (s[i] == '.') {
+            memcpy(buffer + out, point, point_length);
+            out += point_length;
+        } else {
+            buffer[out++] = s[i];
+        }
+    }
+    buffer[out] = '\0';
     *value = strtod(buffer, NULL);
-    uselocale(previous);
-    freelocale(c_locale);
     return 0;
 }
 
@@ -273,7 +286,7 @@ int token_number(const token *t, double *value, const char **why)
         *why = "too close to zero (out of the range of double precision)";
         return -1;
     }
-    if (convert_fast(&d, &v) != 0 && convert_with_c_locale(t->text, t->length, &v) != 0) {
+    if (convert_fast(&d, &v) != 0 && convert_with_strtod(t->text, t->length, &v) != 0) {
         *why = "not a number";
         return -1;
     }

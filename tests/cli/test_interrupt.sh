@@ -61,5 +61,10 @@ wait $pid
 status=$?
 [ "$status" = 130 ] || fail "second ctrl-c: exit status $status, expected 130"
 cmp -s keep.tga keep.orig || fail "second ctrl-c: the earlier image changed"
-[ "$(ls -A | grep -c raylab-)" = 0 ] || fail "second ctrl-c left a temporary file: $(ls -A | grep raylab-)"
+if [ "${RAYLAB_PLATFORM:-posix}" = iso ]; then
+  # An ISO C signal handler may not remove files: the temporary one stays.
+  [ "$(ls -A | grep -c 'keep.tga.raylab-')" = 1 ] || fail "second ctrl-c (ISO C): expected one temporary file, have: $(ls -A)"
+else
+  [ "$(ls -A | grep -c raylab-)" = 0 ] || fail "second ctrl-c left a temporary file: $(ls -A | grep raylab-)"
+fi
 finish

@@ -18,8 +18,22 @@ expect_stderr "neg.rl:1:16: error: the sphere's radius must be greater than 0, n
 # an output directory that does not exist is an error before rendering
 expect_status 1 "$RAYLAB" -i"$scenes/demo1.rl" -onodir/x.tga
 expect_stderr "cannot create the output file"
-# the output is a directory
+# the output is a directory: said before rendering, or (the ISO C platform
+# layer cannot tell a directory) when the image cannot be put in its place
 mkdir adir
 expect_status 1 "$RAYLAB" -i"$scenes/demo1.rl" -oadir
-expect_stderr "the output is a directory"
+if [ "${RAYLAB_PLATFORM:-posix}" = iso ]; then
+  expect_stderr "adir: error: cannot put the finished image in place"
+  [ "$(ls -A | grep -c raylab-)" = 0 ] || fail "a temporary file was left: $(ls -A | grep raylab-)"
+else
+  expect_stderr "adir: error: the output is a directory"
+fi
+[ -d adir ] && [ -z "$(ls -A adir)" ] || fail "the directory adir changed"
+# a display the scene's Globals ask for but this build lacks: a warning,
+# and the picture is rendered (-d999 on the command line is an error)
+printf 'Globals: display 999 :end\nSphere: radius 1 :end\nLight: :end\n' >nodisplay.rl
+rm -f keep.tga
+expect_status 0 "$RAYLAB" -inodisplay.rl -okeep.tga -w8 -h6
+expect_stderr "nodisplay.rl:1:18: warning: there is no display mode 999 (raylab -l lists the modes); rendering without the display"
+[ -s keep.tga ] || fail "display 999 in Globals: no picture was written"
 finish

@@ -9,12 +9,15 @@ raylab_add_suite(ppm test_ppm.c)
 raylab_add_suite(png test_png.c)
 
 add_executable(rl-testpattern testpattern.c)
-raylab_target_options(rl-testpattern)
+raylab_posix_target(rl-testpattern)
 
 add_executable(rl-truncwrite truncwrite.c)
-raylab_target_options(rl-truncwrite)
+raylab_posix_target(rl-truncwrite)
 target_link_libraries(rl-truncwrite PRIVATE raylab_core)
 
+raylab_program_path(pattern_path rl-testpattern)
+raylab_program_path(truncwrite_path rl-truncwrite)
+list(APPEND RAYLAB_TEST_ENV "RAYLAB_TEST_PATTERN=${pattern_path}" "RAYLAB_TEST_TRUNCWRITE=${truncwrite_path}")
 raylab_add_shell_test(image.codecs_iff codecs_iff.sh)
 raylab_add_shell_test(image.codecs_tga codecs_tga.sh)
 raylab_add_shell_test(image.codecs_ppm codecs_ppm.sh)

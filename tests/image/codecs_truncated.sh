@@ -3,7 +3,7 @@
 # (ilbmtoppm, tgatoppm, pngtopnm, and netpbm for the padded PPM height).
 . "$RAYLAB_SOURCE_DIR/tests/image/image_lib.sh"
 need ilbmtoppm tgatoppm pamcut pngtopnm
-TRUNCWRITE=$RAYLAB_BUILD_DIR/tests/image/rl-truncwrite
+TRUNCWRITE=${RAYLAB_TEST_TRUNCWRITE:?RAYLAB_TEST_TRUNCWRITE must name rl-truncwrite}
 [ -x "$TRUNCWRITE" ] || fail "$TRUNCWRITE was not built"
 
 for case in 320x240:99 17x10:9 129x1000:1 5x3:3; do

@@ -3,7 +3,7 @@
 #   on exit), need TOOL... (exit 77 when one is missing), fail MESSAGE,
 #   same_bytes A B WHAT, same_pixels A B WHAT (through rl-imgdiff, exact).
 TOOLS=${RAYLAB_TOOLS_DIR:?RAYLAB_TOOLS_DIR is not set}
-PATTERN=${RAYLAB_BUILD_DIR:?RAYLAB_BUILD_DIR is not set}/tests/image/rl-testpattern
+PATTERN=${RAYLAB_TEST_PATTERN:?RAYLAB_TEST_PATTERN must name rl-testpattern}
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/raylab-image.XXXXXX") || exit 1
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK" || exit 1

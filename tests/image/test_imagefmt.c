@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "image_testing.h"
+#include "platform/platform.h"
 #include "support.h"
 
 typedef struct name_case {
@@ -321,7 +322,10 @@ START_TEST(test_file_errors)
     ck_assert_str_eq(err.loc.file, path);
     ck_assert_str_eq(err.message, "cannot open the image: No such file or directory");
     ck_assert_int_ne(image_read_file(dir, IMAGE_FORMAT_AUTO, &back, &err), 0);
-    ck_assert_str_eq(err.message, "cannot read the image: it is not a regular file");
+    ck_assert_str_eq(err.loc.file, dir);
+    if (strcmp(platform_name(), "posix") == 0)
+        ck_assert_str_eq(err.message, "cannot read the image: it is not a regular file");
+    /* (The ISO C layer cannot tell a directory; it fails when reading.) */
     snprintf(path, sizeof path, "%s/no/such/dir.ppm", dir);
     ck_assert_int_ne(image_write_file(path, IMAGE_FORMAT_PPM, &r, &err), 0);
     ck_assert_str_eq(err.message, "cannot create the image: No such file or directory");

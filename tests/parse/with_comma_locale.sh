@@ -4,7 +4,13 @@
 # Exit 77 (skipped) when no locale can be had.
 set -u
 dir="${RAYLAB_BUILD_DIR:-.}/tests/locale"
-if locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\{0,1\}8$'; then
+# Compiled locales are in the byte order of the machine that reads them: a
+# big-endian build run under an emulator needs its own (--big-endian).
+endian_flag=
+if [ "${RAYLAB_TARGET_BYTE_ORDER:-}" = BIG_ENDIAN ]; then
+  endian_flag=--big-endian
+fi
+if [ -z "$endian_flag" ] && locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\{0,1\}8$'; then
   LC_ALL=de_DE.UTF-8 exec "$@"
 fi
 if ! command -v localedef >/dev/null 2>&1 || [ ! -f /usr/share/i18n/locales/de_DE ]; then
@@ -13,7 +19,7 @@ if ! command -v localedef >/dev/null 2>&1 || [ ! -f /usr/share/i18n/locales/de_D
 fi
 mkdir -p "$dir"
 if [ ! -d "$dir/de_DE.UTF-8" ]; then
-  localedef -i de_DE -f UTF-8 "$dir/de_DE.UTF-8" >/dev/null 2>&1
+  localedef $endian_flag -i de_DE -f UTF-8 "$dir/de_DE.UTF-8" >/dev/null 2>&1
   if [ ! -d "$dir/de_DE.UTF-8" ]; then
     echo "skipped: localedef could not make de_DE.UTF-8"
     exit 77
