@@ -98,9 +98,10 @@ function(raylab_target_options target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(RAYLAB_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=all)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # (gcc's "undefined" leaves out out-of-range float-to-integer conversions)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined,float-cast-overflow
+                                             -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined,float-cast-overflow)
   endif()
   # 64-bit file offsets on 32-bit systems (glibc): an image may pass 2 GB.
   target_compile_definitions(${target} PRIVATE _FILE_OFFSET_BITS=64)

@@ -3,12 +3,11 @@
 
 #include <errno.h>
 #include <string.h>
-#include <time.h>
 
 #include "geom/shape.h"
 #include "platform/platform.h"
 
-double app_cpu_seconds(void) { return (double)clock() / CLOCKS_PER_SEC; }
+double app_cpu_seconds(void) { return platform_cpu_seconds(); }
 
 void progress_start(progress *p, int enabled, int rows_total)
 {
@@ -21,7 +20,13 @@ void progress_start(progress *p, int enabled, int rows_total)
 
 static void format_duration(double seconds, char *buffer, size_t size)
 {
-    long s = (long)(seconds + 0.5);
+    long s;
+    /* (a long may be 32 bits; an estimate past 30 years is no estimate) */
+    if (!(seconds >= 0.0 && seconds < 1e9)) {
+        snprintf(buffer, size, "?");
+        return;
+    }
+    s = (long)(seconds + 0.5);
     if (s >= 3600)
         snprintf(buffer, size, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
     else

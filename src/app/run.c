@@ -11,6 +11,7 @@
 #include "raylab/display.h"
 #include "raylab/options.h"
 #include "raylab/parser.h"
+#include "util/grow.h"
 
 /* ---- ctrl-c (3.2) ----
  * The first SIGINT asks the render to stop after the current row; the
@@ -274,7 +275,7 @@ static int run_job(job *j, rl_error *err)
     double started = platform_seconds(), cpu_started = app_cpu_seconds();
     memset(&st, 0, sizeof st);
     st.job = j;
-    st.row = malloc((size_t)j->settings.width * 3);
+    st.row = rl_malloc_array((size_t)j->settings.width, 3);
     st.ctx = st.row ? render_ctx_new(j->scene, &j->settings, err) : NULL;
     if (!st.ctx) {
         if (!st.row)

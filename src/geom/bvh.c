@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/grow.h"
+
 /* Wald 2007 finds 16 bins nearly as good as a full sweep. */
 #define BVH_BINS 16
 
@@ -81,10 +83,12 @@ static double box_measure(bbox b, int use_area)
  * partitions, so both agree on every item. */
 static int centroid_bin(double c, double lo, double scale)
 {
-    int bin = (int)((c - lo) * scale);
-    if (bin < 0)
+    /* Clamped before the conversion: an infinite scale (centroids closer
+     * than 1e-307) would make it undefined, and platforms differ there. */
+    double f = (c - lo) * scale;
+    if (!(f > 0.0))
         return 0;
-    return bin >= BVH_BINS ? BVH_BINS - 1 : bin;
+    return f >= BVH_BINS ? BVH_BINS - 1 : (int)f;
 }
 
 static double bin_scale(const bbox *centroids, int axis)
@@ -282,7 +286,7 @@ static int new_node(build_state *st)
         bvh_node *grown;
         if (capacity > limit)
             capacity = limit;
-        grown = capacity > st->node_count ? realloc(st->nodes, (size_t)capacity * sizeof *st->nodes) : NULL;
+        grown = capacity > st->node_count ? rl_realloc_array(st->nodes, (size_t)capacity, sizeof *st->nodes) : NULL;
         if (!grown) {
             st->out_of_memory = 1;
             return -1;
@@ -328,7 +332,7 @@ int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_
         return 0;
     if (item_count > INT_MAX / 2)
         return -1;
-    out->order = malloc((size_t)item_count * sizeof *out->order);
+    out->order = rl_malloc_array((size_t)item_count, sizeof *out->order);
     if (!out->order)
         return -1;
     for (i = 0; i < item_count; i++)
@@ -340,7 +344,7 @@ int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_
     st.item_count = item_count;
     /* A first guess: leaves of two items on average. */
     st.node_capacity = item_count;
-    st.nodes = malloc((size_t)st.node_capacity * sizeof *st.nodes);
+    st.nodes = rl_malloc_array((size_t)st.node_capacity, sizeof *st.nodes);
     if (!st.nodes || new_node(&st) != 0) {
         free(st.nodes);
         bvh_free(out);
@@ -352,7 +356,7 @@ int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_
         bvh_free(out);
         return -1;
     }
-    shrunk = realloc(st.nodes, (size_t)st.node_count * sizeof *st.nodes);
+    shrunk = rl_realloc_array(st.nodes, (size_t)st.node_count, sizeof *st.nodes);
     out->nodes = shrunk ? shrunk : st.nodes;
     out->node_count = st.node_count;
     out->item_count = item_count;

@@ -112,9 +112,12 @@ static int same_bits(vec3 a, vec3 b)
 static int vertex_table_init(vertex_table *table, long max_vertices)
 {
     size_t size = 16;
+    /* (a size_t may be 32 bits: the doubling must not wrap) */
+    if (max_vertices < 0 || (unsigned long)max_vertices > SIZE_MAX / 4 / sizeof *table->slots)
+        return -1;
     while (size < (size_t)max_vertices * 2) /* load factor at most 1/2 */
         size *= 2;
-    table->slots = malloc(size * sizeof *table->slots);
+    table->slots = rl_malloc_array(size, sizeof *table->slots);
     if (!table->slots)
         return -1;
     memset(table->slots, 0xff, size * sizeof *table->slots);
@@ -153,7 +156,7 @@ static int share_vertices(trianglelist_shape *list, long kept, rl_error *err)
     vertex_table table;
     int vertex_capacity = 0, i, k;
     vec3 *shrunk;
-    list->triangles = malloc((size_t)kept * sizeof *list->triangles);
+    list->triangles = rl_malloc_array((size_t)kept, sizeof *list->triangles);
     if (!list->triangles || vertex_table_init(&table, kept * 3) != 0) {
         rl_error_set(err, list->base.loc, "out of memory preparing a trianglelist of %ld triangles", kept);
         return -1;
@@ -175,7 +178,7 @@ static int share_vertices(trianglelist_shape *list, long kept, rl_error *err)
         list->triangle_count++;
     }
     free(table.slots);
-    shrunk = realloc(list->vertices, (size_t)list->vertex_count * sizeof *list->vertices);
+    shrunk = rl_realloc_array(list->vertices, (size_t)list->vertex_count, sizeof *list->vertices);
     if (shrunk)
         list->vertices = shrunk;
     return 0;
@@ -232,9 +235,9 @@ static bbox mesh_triangle_box(const trianglelist_shape *list, long i)
 /* Reorders the triangles into leaf order and keeps the compact nodes. */
 static int adopt_hierarchy(trianglelist_shape *list, const bvh *tree)
 {
-    mesh_triangle *ordered = malloc((size_t)list->triangle_count * sizeof *ordered);
+    mesh_triangle *ordered = rl_malloc_array((size_t)list->triangle_count, sizeof *ordered);
     long i;
-    list->nodes = malloc((size_t)tree->node_count * sizeof *list->nodes);
+    list->nodes = rl_malloc_array((size_t)tree->node_count, sizeof *list->nodes);
     if (!ordered || !list->nodes) {
         free(ordered);
         return -1;
@@ -251,7 +254,7 @@ static int adopt_hierarchy(trianglelist_shape *list, const bvh *tree)
 
 static int build_hierarchy(trianglelist_shape *list, rl_error *err)
 {
-    bbox *boxes = malloc((size_t)list->triangle_count * sizeof *boxes);
+    bbox *boxes = rl_malloc_array((size_t)list->triangle_count, sizeof *boxes);
     bvh tree;
     long i;
     int status = -1;

@@ -11,6 +11,7 @@
 
 #include "geom/bvh.h"
 #include "util/fp.h"
+#include "util/grow.h"
 
 /* An object with its place in the file, which breaks ties. */
 typedef struct world_entry {
@@ -77,8 +78,8 @@ static scene_geometry *geometry_new(int object_count)
     size_t n = object_count > 0 ? (size_t)object_count : 1;
     if (!g)
         return NULL;
-    g->bounded = malloc(n * sizeof *g->bounded);
-    g->unbounded = malloc(n * sizeof *g->unbounded);
+    g->bounded = rl_malloc_array(n, sizeof *g->bounded);
+    g->unbounded = rl_malloc_array(n, sizeof *g->unbounded);
     if (!g->bounded || !g->unbounded) {
         scene_geometry_free(g);
         return NULL;
@@ -126,7 +127,7 @@ static int sort_objects(scene *s, scene_geometry *g, bbox *boxes, const world_op
 
 static int build_world(scene *s, scene_geometry *g, const world_options *options, rl_diagnostics *diag, rl_error *err)
 {
-    bbox *boxes = malloc((s->object_count > 0 ? (size_t)s->object_count : 1) * sizeof *boxes);
+    bbox *boxes = rl_malloc_array((size_t)s->object_count, sizeof *boxes);
     double start = platform_seconds(), prepared;
     int status = -1;
     if (!boxes) {

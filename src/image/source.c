@@ -10,6 +10,7 @@
 int image_source_open_file(image_source *source, const char *path, rl_error *err)
 {
     unsigned long long size;
+    int status;
     FILE *file = fopen(path, "rb");
     memset(source, 0, sizeof *source);
     source->name = path;
@@ -18,8 +19,12 @@ int image_source_open_file(image_source *source, const char *path, rl_error *err
         return -1;
     }
     /* The size bounds what a header may promise; a pipe has none. */
-    if (platform_regular_file_size(file, &size) != 0) {
-        rl_error_set(err, srcloc_file(path), "cannot read the image: it is not a regular file");
+    status = platform_regular_file_size(file, &size);
+    if (status != 0) {
+        if (status > 0)
+            rl_error_set(err, srcloc_file(path), "cannot read the image: it is not a regular file");
+        else
+            rl_error_set(err, srcloc_file(path), "cannot read the image: %s", strerror(errno));
         fclose(file);
         return -1;
     }

@@ -24,6 +24,14 @@ double platform_seconds(void)
     return (double)now / CLOCKS_PER_SEC;
 }
 
+/* C99's only processor clock; where clock_t is a 32-bit count of
+ * microseconds it wraps after 72 minutes. */
+double platform_cpu_seconds(void)
+{
+    clock_t used = clock();
+    return used == (clock_t)-1 ? 0.0 : (double)used / CLOCKS_PER_SEC;
+}
+
 /* C99 cannot ask; without a terminal there is no progress line by default
  * (--progress still forces it) and no wait for a key. */
 int platform_stderr_is_terminal(void) { return 0; }
@@ -52,13 +60,15 @@ int platform_is_directory(const char *path)
     return 0;
 }
 
-/* The size from seeking to the end: a pipe or terminal cannot seek, and a
- * file too large for ftell's long is refused rather than misread. */
+/* The size from seeking to the end: a pipe or terminal cannot seek (so it
+ * is taken for not a regular file), and a file too large for ftell's long
+ * is refused rather than misread. (C99 does not promise SEEK_END on binary
+ * streams; hosted systems with files provide it.) */
 int platform_regular_file_size(FILE *file, unsigned long long *size)
 {
     long end;
     if (fseek(file, 0, SEEK_END) != 0)
-        return -1;
+        return 1;
     end = ftell(file);
     if (end < 0 || fseek(file, 0, SEEK_SET) != 0)
         return -1;

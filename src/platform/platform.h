@@ -16,6 +16,9 @@ const char *platform_name(void);
  * statistics (never for anything a render's pixels depend on). */
 double platform_seconds(void);
 
+/* Processor seconds used by the program so far. */
+double platform_cpu_seconds(void);
+
 /* 1 when standard error is a terminal (the progress line and the key
  * wait of 3.2 only make sense there); the ISO fallback says 0. */
 int platform_stderr_is_terminal(void);
@@ -28,9 +31,10 @@ int platform_path_exists(const char *path);
  * platform cannot tell. */
 int platform_is_directory(const char *path);
 
-/* The size in bytes of an open file, which must be a regular file (the
- * size bounds what an image header may promise). 0 on success; -1 when the
- * file is not a regular file or its size cannot be found. */
+/* The size in bytes of a file just opened ("rb"), which must be a regular
+ * file (the size bounds what an image header may promise); the stream is
+ * left at its start. 0 on success; 1 when the file is not a regular file;
+ * -1, with errno set, when the size cannot be found. */
 int platform_regular_file_size(FILE *file, unsigned long long *size);
 
 /* Creates a new, empty file for writing ("w+b") beside target, under a

@@ -24,6 +24,15 @@ double platform_seconds(void)
     return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
 }
 
+/* clock() would wrap after 72 minutes where clock_t is a 32-bit long. */
+double platform_cpu_seconds(void)
+{
+    struct timespec used;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &used) != 0)
+        return (double)clock() / CLOCKS_PER_SEC;
+    return (double)used.tv_sec + 1e-9 * (double)used.tv_nsec;
+}
+
 int platform_stderr_is_terminal(void) { return isatty(STDERR_FILENO); }
 
 int platform_path_exists(const char *path) { return access(path, F_OK) == 0 || errno != ENOENT; }
@@ -37,8 +46,10 @@ int platform_is_directory(const char *path)
 int platform_regular_file_size(FILE *file, unsigned long long *size)
 {
     struct stat info;
-    if (fstat(fileno(file), &info) != 0 || !S_ISREG(info.st_mode))
+    if (fstat(fileno(file), &info) != 0)
         return -1;
+    if (!S_ISREG(info.st_mode))
+        return 1;
     *size = (unsigned long long)info.st_size;
     return 0;
 }

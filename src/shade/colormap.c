@@ -5,6 +5,7 @@
 
 #include "raylab/texture.h"
 #include "util/fp.h"
+#include "util/grow.h"
 
 /* The last entry whose position is <= index, or -1 when index lies before
  * the first entry. Binary search: maps may be long. Entries at equal
@@ -53,7 +54,7 @@ int colormap_set(colormap *map, const colormap_entry *entries, int count)
     if (count > 0) {
         if ((size_t)count > (size_t)-1 / sizeof *copy)
             return -1;
-        copy = malloc((size_t)count * sizeof *copy);
+        copy = rl_malloc_array((size_t)count, sizeof *copy);
         if (!copy)
             return -1;
         memcpy(copy, entries, (size_t)count * sizeof *copy);

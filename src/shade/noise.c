@@ -3,7 +3,8 @@
  * gradients), but the gradient of a lattice point comes from an integer
  * hash of its coordinates instead of a permutation table. Only +, -, *,
  * floor and fmod are used, all exact or correctly rounded in IEEE double,
- * so every platform gives the same bits. */
+ * so every platform that evaluates doubles as doubles (FLT_EVAL_METHOD 0;
+ * not the x87 unit) gives the same bits. */
 #include "shade/noise.h"
 
 #include <math.h>

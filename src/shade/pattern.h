@@ -51,7 +51,7 @@ static inline double pattern_turns_around_z(vec3 p)
 }
 
 /* Distance from the z axis. sqrt is correctly rounded, hypot is not, so the
- * same inputs give the same bits on every platform. */
+ * same inputs give the same bits on every platform (FLT_EVAL_METHOD 0). */
 static inline double pattern_radius_around_z(vec3 p) { return sqrt(p.x * p.x + p.y * p.y); }
 
 #endif

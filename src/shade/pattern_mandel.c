@@ -9,7 +9,7 @@
  * n (1..100) gets (n - 1) / 100, in bands as in RayLab 1.1 (0 for points
  * that leave at once, such as 2+2i); a point still bounded after 100
  * iterations counts as inside the set and gets 1. Only +, * and compares:
- * the same bits on every platform. */
+ * the same bits on every platform with FLT_EVAL_METHOD 0. */
 static double pattern_mandel_value(vec3 p)
 {
     double zr = 0.0, zi = 0.0;

@@ -8,9 +8,20 @@
 #include <string.h>
 
 /* nextafter(x, +infinity), by stepping the bit pattern: positive doubles
- * are ordered like their bits, negative ones in reverse. */
+ * are ordered like their bits, negative ones in reverse. That needs IEEE
+ * 754 binary64 doubles stored in the byte order of a uint64_t (every
+ * machine we know; docs/portability.md); elsewhere libm's nextafter. */
+#if FLT_RADIX == 2 && DBL_MANT_DIG == 53 && DBL_MAX_EXP == 1024 && DBL_MIN_EXP == -1021
+#define FP_BINARY64 1
+#else
+#define FP_BINARY64 0
+#endif
+
 static inline double fp_next_up(double x)
 {
+#if !FP_BINARY64
+    return nextafter(x, INFINITY);
+#else
     uint64_t bits;
     if (isnan(x) || x == INFINITY)
         return x;
@@ -23,6 +34,7 @@ static inline double fp_next_up(double x)
         bits--;
     memcpy(&x, &bits, sizeof x);
     return x;
+#endif
 }
 
 /* nextafter(x, -infinity). */
@@ -35,7 +47,8 @@ static inline double fp_min(double a, double b) { return a < b ? a : b; }
 
 /* sin and cos of x for |x| <= pi/4, by their Taylor series to x^15 and
  * x^14: within 3e-15 of the true values there, with no libm call, and the
- * same bits on every platform (only + and *). */
+ * same bits on every platform that evaluates doubles as doubles
+ * (FLT_EVAL_METHOD 0; docs/portability.md), using only + and *. */
 static inline void fp_sincos_quarter(double x, double *s, double *c)
 {
     double x2 = x * x;

@@ -27,6 +27,24 @@ void *rl_grow_array(void *items, int *capacity, int needed, size_t element_size)
     return grown;
 }
 
+void *rl_malloc_array(size_t count, size_t element_size)
+{
+    if (count == 0)
+        count = 1;
+    if (element_size == 0 || count > SIZE_MAX / element_size)
+        return NULL;
+    return malloc(count * element_size);
+}
+
+void *rl_realloc_array(void *items, size_t count, size_t element_size)
+{
+    if (count == 0)
+        count = 1;
+    if (element_size == 0 || count > SIZE_MAX / element_size)
+        return NULL;
+    return realloc(items, count * element_size);
+}
+
 char *rl_strdup(const char *text)
 {
     size_t n = strlen(text) + 1;

@@ -215,7 +215,8 @@ typedef enum awkward_kind {
     ALL_THE_SAME,
     POINTS_ON_A_LINE,
     EXPONENTIAL,
-    NESTED
+    NESTED,
+    SUBNORMAL_SPACING
 } awkward_kind;
 
 typedef struct awkward_case {
@@ -229,6 +230,8 @@ static const awkward_case awkward_cases[] = {
     {"points on a line", POINTS_ON_A_LINE, 3000},
     {"exponentially spaced (1 : n-1 splits)", EXPONENTIAL, 1000},
     {"nested boxes sharing a centre", NESTED, 500},
+    /* Centroids spread over less than 1e-307: the bin scale is infinite. */
+    {"points a subnormal step apart", SUBNORMAL_SPACING, 300},
 };
 
 static bbox awkward_box(awkward_kind kind, int i)
@@ -239,6 +242,10 @@ static bbox awkward_box(awkward_kind kind, int i)
     case EXPONENTIAL: {
         double x = ldexp(1.0, i % 900 - 450);
         return bbox_make(vec3_make(x, 0, 0), vec3_make(x * 1.5, 1, 1));
+    }
+    case SUBNORMAL_SPACING: {
+        double x = i * 4.9406564584124654e-324;
+        return bbox_make(vec3_make(x, 0, 0), vec3_make(x, 0, 0));
     }
     default: return bbox_make(vec3_make(-i, -i, -i), vec3_make(i, i, i));
     }
