@@ -46,6 +46,20 @@ else()
   message(FATAL_ERROR "RAYLAB_PLATFORM must be auto, posix or iso, not '${RAYLAB_PLATFORM}'")
 endif()
 message(STATUS "RayLab platform layer: ${RAYLAB_PLATFORM_USED}")
+
+# Doubles evaluated in a wider format (the x87 unit: FLT_EVAL_METHOD 2) are
+# rounded twice; renders then differ from every other machine's by a level
+# here and there, and exact-value unit tests fail (docs/portability.md).
+include(CheckCSourceCompiles)
+check_c_source_compiles("#include <float.h>
+#if FLT_EVAL_METHOD != 0
+#error wider evaluation
+#endif
+int main(void) { return 0; }" RAYLAB_DOUBLES_AS_DOUBLES)
+if(NOT RAYLAB_DOUBLES_AS_DOUBLES)
+  message(WARNING "This compiler evaluates doubles in a wider format (FLT_EVAL_METHOD != 0, e.g. the x87): "
+                  "renders will not be the same bytes as elsewhere. On 32-bit x86 add -msse2 -mfpmath=sse.")
+endif()
 if(RAYLAB_PLATFORM_USED STREQUAL "iso")
   # The live displays are POSIX programs (poll, dlopen): only the null one.
   set(RAYLAB_WITH_X11 OFF)

@@ -8,8 +8,9 @@
 # SSE2 arithmetic (-mfpmath=sse): C99 lets a compiler carry doubles in a
 # wider format (x87: FLT_EVAL_METHOD 2); with SSE2 it carries none, so the
 # renders are the same bytes as on 64-bit machines. RAYLAB_X87=ON builds for
-# the x87 unit instead: the tests pass, the renders differ by a level here
-# and there (docs/portability.md).
+# the x87 unit instead, which RayLab does not support: the golden images stay
+# within their tolerance, but unit tests that compare exact values fail
+# (docs/portability.md).
 set(CMAKE_SYSTEM_NAME Linux)
 set(CMAKE_SYSTEM_PROCESSOR i686)
 set(CMAKE_LIBRARY_ARCHITECTURE i386-linux-gnu)
