@@ -13,10 +13,10 @@
 #include "raylab/parser.h"
 #include "util/grow.h"
 
-/* ---- ctrl-c (3.2) ----
- * The first SIGINT asks the render to stop after the current row; the
- * second exits at once, removing the temporary file so that any earlier
- * image stays as it was (platform/platform.h). */
+/* ctrl-c (3.2) is the platform layer's (platform/platform.h): the first
+ * asks the render to stop after the current row, the second exits at once
+ * and any earlier image stays as it was. */
+
 /* ---- the job: what to render where ---- */
 
 typedef struct job {
