@@ -11,7 +11,6 @@ target_compile_definitions(raylab_core PUBLIC RAYLAB_VERSION="${PROJECT_VERSION}
 include(CheckLibraryExists)
 check_library_exists(m sqrt "" RAYLAB_HAVE_LIBM)
 if(RAYLAB_HAVE_LIBM)
-  set(MATH_LIBRARY m CACHE INTERNAL "the math library, by name")
   target_link_libraries(raylab_core PUBLIC m)
 endif()
 

@@ -48,7 +48,7 @@ if(raylab_image_have_png)
   target_compile_definitions(raylab_core_fuzz PRIVATE RAYLAB_HAVE_PNG=1)
   target_link_libraries(raylab_core_fuzz PUBLIC PNG::PNG)
 endif()
-target_link_libraries(raylab_core_fuzz PUBLIC raylab_display ${MATH_LIBRARY})
+target_link_libraries(raylab_core_fuzz PUBLIC raylab_display m)
 
 add_executable(rl-fuzz-scene ${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz_scene.c)
 target_include_directories(rl-fuzz-scene PRIVATE ${PROJECT_SOURCE_DIR}/src)

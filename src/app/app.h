@@ -39,7 +39,6 @@ typedef struct progress {
     int rows_total;
 } progress;
 
-double app_cpu_seconds(void);
 void progress_start(progress *p, int enabled, int rows_total);
 void progress_update(progress *p, int rows_done);
 void progress_finish(progress *p);

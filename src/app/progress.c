@@ -7,8 +7,6 @@
 #include "geom/shape.h"
 #include "platform/platform.h"
 
-double app_cpu_seconds(void) { return platform_cpu_seconds(); }
-
 void progress_start(progress *p, int enabled, int rows_total)
 {
     p->enabled = enabled;

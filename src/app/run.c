@@ -236,7 +236,7 @@ static void report(run_state *st, double started, double cpu_started)
     summary.rows_total = j->row_end - j->row_begin;
     summary.rows_done = st->rows_done;
     summary.seconds = platform_seconds() - started;
-    summary.cpu_seconds = app_cpu_seconds() - cpu_started;
+    summary.cpu_seconds = platform_cpu_seconds() - cpu_started;
     summary.interrupted = platform_interrupt_count() != 0;
     render_ctx_stats(st->ctx, &stats);
     if (j->opts->print_stats || (on_terminal && j->opts->progress != 0))
@@ -272,7 +272,7 @@ static int run_job(job *j, rl_error *err)
 {
     run_state st;
     int status = EXIT_RAYLAB_ERROR, complete = 0;
-    double started = platform_seconds(), cpu_started = app_cpu_seconds();
+    double started = platform_seconds(), cpu_started = platform_cpu_seconds();
     memset(&st, 0, sizeof st);
     st.job = j;
     st.row = rl_malloc_array((size_t)j->settings.width, 3);

@@ -41,7 +41,9 @@ static int memory_buffer_reserve(memory_buffer *buffer, size_t needed)
     }
     grown = realloc(buffer->data, capacity);
     if (!grown) {
+#ifdef ENOMEM /* (not C99's, but every hosted errno.h we know has it) */
         errno = ENOMEM;
+#endif
         return -1;
     }
     buffer->data = grown;

@@ -16,13 +16,7 @@ const char *platform_name(void) { return "iso"; }
 /* C99 has no wall clock finer than time()'s second; the processor time of
  * a single-threaded render tracks its wall time closely enough for a
  * progress line. */
-double platform_seconds(void)
-{
-    clock_t now = clock();
-    if (now == (clock_t)-1)
-        return (double)time(NULL);
-    return (double)now / CLOCKS_PER_SEC;
-}
+double platform_seconds(void) { return platform_cpu_seconds(); }
 
 /* C99's only processor clock; where clock_t is a 32-bit count of
  * microseconds it wraps after 72 minutes. */
@@ -30,6 +24,15 @@ double platform_cpu_seconds(void)
 {
     clock_t used = clock();
     return used == (clock_t)-1 ? 0.0 : (double)used / CLOCKS_PER_SEC;
+}
+
+/* errno values C99 lacks (it has EDOM, ERANGE and EILSEQ), where the
+ * system has them. */
+static void set_errno_no_memory(void)
+{
+#ifdef ENOMEM
+    errno = ENOMEM;
+#endif
 }
 
 /* C99 cannot ask; without a terminal there is no progress line by default
@@ -90,7 +93,7 @@ FILE *platform_create_temp_beside(const char *target, char **temp_path)
         sprintf(suffix, "%04u", attempt);
         name = temp_name_template(target, suffix);
         if (!name) {
-            errno = ENOMEM;
+            set_errno_no_memory();
             return NULL;
         }
         file = fopen(name, "rb");
@@ -109,7 +112,9 @@ FILE *platform_create_temp_beside(const char *target, char **temp_path)
         *temp_path = name;
         return file;
     }
+#ifdef EEXIST
     errno = EEXIST;
+#endif
     return NULL;
 }
 

@@ -75,9 +75,7 @@ FILE *platform_create_temp_beside(const char *target, char **temp_path)
     /* mkstemp makes the file private (0600); give it the usual mode. */
     mask = umask(0);
     umask(mask);
-    if (fchmod(fd, (mode_t)(0666 & ~mask)) != 0) {
-        /* Not fatal: the image is still right, only less widely readable. */
-    }
+    (void)fchmod(fd, (mode_t)(0666 & ~mask)); /* failing only narrows who may read it */
     file = fdopen(fd, "w+b");
     if (!file) {
         saved = errno;
