@@ -18,26 +18,42 @@ void lexer_init(lexer *lx, const char *file, const char *source, size_t size)
     lx->file = file;
 }
 
-static int is_space(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+/* What each byte is to the tokenizer: one table lookup per byte. Bytes
+ * that may not appear in a scene file at all are NUL and the control
+ * characters other than white space; bytes >= 0x80 are allowed (UTF-8
+ * comments and file names). A comment character starts a comment only at
+ * the start of a word. */
+enum char_class { CHAR_WORD, CHAR_BLANK, CHAR_LINE_END, CHAR_COMMENT, CHAR_FORBIDDEN };
 
-/* Bytes that may not appear in a scene file at all: NUL and the control
- * characters other than white space. Bytes >= 0x80 are allowed (UTF-8
- * comments and file names). */
-static int is_forbidden(unsigned char c) { return c == 0x7f || (c < 0x20 && !is_space(c)); }
+static const unsigned char char_classes[256] = {
+    [0x00] = CHAR_FORBIDDEN, [0x01] = CHAR_FORBIDDEN, [0x02] = CHAR_FORBIDDEN, [0x03] = CHAR_FORBIDDEN,
+    [0x04] = CHAR_FORBIDDEN, [0x05] = CHAR_FORBIDDEN, [0x06] = CHAR_FORBIDDEN, [0x07] = CHAR_FORBIDDEN,
+    [0x08] = CHAR_FORBIDDEN, ['\t'] = CHAR_BLANK,      ['\n'] = CHAR_LINE_END,  ['\v'] = CHAR_BLANK,
+    ['\f'] = CHAR_BLANK,      ['\r'] = CHAR_LINE_END,  [0x0e] = CHAR_FORBIDDEN, [0x0f] = CHAR_FORBIDDEN,
+    [0x10] = CHAR_FORBIDDEN, [0x11] = CHAR_FORBIDDEN, [0x12] = CHAR_FORBIDDEN, [0x13] = CHAR_FORBIDDEN,
+    [0x14] = CHAR_FORBIDDEN, [0x15] = CHAR_FORBIDDEN, [0x16] = CHAR_FORBIDDEN, [0x17] = CHAR_FORBIDDEN,
+    [0x18] = CHAR_FORBIDDEN, [0x19] = CHAR_FORBIDDEN, [0x1a] = CHAR_FORBIDDEN, [0x1b] = CHAR_FORBIDDEN,
+    [0x1c] = CHAR_FORBIDDEN, [0x1d] = CHAR_FORBIDDEN, [0x1e] = CHAR_FORBIDDEN, [0x1f] = CHAR_FORBIDDEN,
+    [' '] = CHAR_BLANK,      ['#'] = CHAR_COMMENT,    [';'] = CHAR_COMMENT,    ['*'] = CHAR_COMMENT,
+    [0x7f] = CHAR_FORBIDDEN};
+
+static int char_class(const lexer *lx, size_t position)
+{
+    return char_classes[(unsigned char)lx->source[position]];
+}
 
 static srcloc lexer_here(const lexer *lx) { return srcloc_make(lx->file, lx->line, lx->column); }
 
-/* Moves past one byte, counting lines: "\n", "\r\n" and a lone "\r" each
- * end a line. */
-static void lexer_advance(lexer *lx)
+/* Moves past a line end: "\n", "\r\n" and a lone "\r" each end a line. */
+static void lexer_end_line(lexer *lx)
 {
     char c = lx->source[lx->position++];
-    if (c == '\n' || (c == '\r' && (lx->position >= lx->size || lx->source[lx->position] != '\n'))) {
-        lx->line++;
-        lx->column = 1;
-    } else {
-        lx->column++;
+    if (c == '\r' && lx->position < lx->size && lx->source[lx->position] == '\n') {
+        lx->column++; /* the '\r' of "\r\n"; the '\n' ends the line */
+        return;
     }
+    lx->line++;
+    lx->column = 1;
 }
 
 static int forbidden_byte(lexer *lx, rl_error *err)
@@ -50,17 +66,23 @@ static int forbidden_byte(lexer *lx, rl_error *err)
     return -1;
 }
 
-/* 4.13: a comment runs from its identifier to the end of the line. */
+/* Moves to `position` on the same line. */
+static void lexer_skip_to(lexer *lx, size_t position)
+{
+    lx->column += (int)(position - lx->position);
+    lx->position = position;
+}
+
+/* 4.13: a comment runs from its identifier to the end of the line; any
+ * byte but NUL may be in it. */
 static int skip_comment(lexer *lx, rl_error *err)
 {
-    while (lx->position < lx->size) {
-        char c = lx->source[lx->position];
-        if (c == '\n' || c == '\r')
-            return 0;
-        if (c == '\0')
-            return forbidden_byte(lx, err);
-        lexer_advance(lx);
-    }
+    size_t i = lx->position;
+    while (i < lx->size && lx->source[i] != '\n' && lx->source[i] != '\r' && lx->source[i] != '\0')
+        i++;
+    lexer_skip_to(lx, i);
+    if (i < lx->size && lx->source[i] == '\0')
+        return forbidden_byte(lx, err);
     return 0;
 }
 
@@ -68,23 +90,34 @@ static int skip_comment(lexer *lx, rl_error *err)
 static int skip_blanks(lexer *lx, rl_error *err)
 {
     while (lx->position < lx->size) {
-        unsigned char c = (unsigned char)lx->source[lx->position];
-        if (is_space(c))
-            lexer_advance(lx);
-        else if (c == '#' || c == ';' || c == '*') {
+        switch (char_class(lx, lx->position)) {
+        case CHAR_BLANK:
+            lx->position++;
+            lx->column++;
+            break;
+        case CHAR_LINE_END:
+            lexer_end_line(lx);
+            break;
+        case CHAR_COMMENT:
             if (skip_comment(lx, err) != 0)
                 return -1;
-        } else if (is_forbidden(c))
+            break;
+        case CHAR_FORBIDDEN:
             return forbidden_byte(lx, err);
-        else
+        default:
             return 0;
+        }
     }
     return 0;
 }
 
+/* A word runs to white space; comment characters inside it are part of it. */
+static int is_word_byte(int class) { return class == CHAR_WORD || class == CHAR_COMMENT; }
+
 int lexer_next(lexer *lx, token *out, rl_error *err)
 {
-    size_t start;
+    const char *source = lx->source;
+    size_t start, i, limit;
     if (skip_blanks(lx, err) != 0)
         return -1;
     out->loc = lexer_here(lx);
@@ -94,21 +127,20 @@ int lexer_next(lexer *lx, token *out, rl_error *err)
         out->length = 0;
         return 0;
     }
-    start = lx->position;
-    while (lx->position < lx->size) {
-        unsigned char c = (unsigned char)lx->source[lx->position];
-        if (is_space(c))
-            break;
-        if (is_forbidden(c))
-            return forbidden_byte(lx, err);
-        lexer_advance(lx);
-        if (lx->position - start > LEXER_MAX_TOKEN) {
-            rl_error_set(err, out->loc, "word longer than %d characters", LEXER_MAX_TOKEN);
-            return -1;
-        }
+    start = i = lx->position;
+    /* One byte past the longest word is looked at, no further. */
+    limit = lx->size - start > LEXER_MAX_TOKEN ? start + LEXER_MAX_TOKEN + 1 : lx->size;
+    while (i < limit && is_word_byte(char_classes[(unsigned char)source[i]]))
+        i++;
+    if (i - start > LEXER_MAX_TOKEN) {
+        rl_error_set(err, out->loc, "word longer than %d characters", LEXER_MAX_TOKEN);
+        return -1;
     }
+    lexer_skip_to(lx, i);
+    if (i < lx->size && char_class(lx, i) == CHAR_FORBIDDEN)
+        return forbidden_byte(lx, err);
     out->text = lx->source + start;
-    out->length = lx->position - start;
+    out->length = i - start;
     if (token_is(out, ":end"))
         out->kind = TOKEN_END;
     else if (out->length > 1 && out->text[out->length - 1] == ':')
@@ -162,42 +194,59 @@ typedef struct decimal {
     long exponent;      /* value = mantissa * 10^exponent */
 } decimal;
 
+/* Significant digits gathered into a mantissa: at most 19 (they fit in 64
+ * bits); leading zeros are not significant. */
+typedef struct digit_sink {
+    uint64_t mantissa;
+    int count, truncated;
+} digit_sink;
+
+/* Reads the digits from s[i]; returns the index after them. Each digit is
+ * counted in *digits; *exponent goes up by one for each integer digit that
+ * does not fit and down by one for each fraction digit that does (or is a
+ * leading zero). The mantissa takes a digit while it has fewer than 19
+ * significant ones, that is while it is below 10^18. */
+static size_t scan_digits(const char *s, size_t i, size_t n, int fraction, digit_sink *sink, long *exponent,
+                          int *digits)
+{
+    const char *p = s + i, *end = s + n;
+    uint64_t mantissa = sink->mantissa;
+    int count = sink->count;
+    long moved = 0;
+    for (; p < end; p++) {
+        unsigned digit = (unsigned)(*p - '0');
+        if (digit > 9u)
+            break;
+        if (mantissa < UINT64_C(1000000000000000000)) {
+            mantissa = mantissa * 10 + digit;
+            count += mantissa != 0; /* leading zeros are not significant */
+            moved -= fraction;
+        } else {
+            sink->truncated = 1;
+            moved += !fraction;
+        }
+    }
+    sink->mantissa = mantissa;
+    sink->count = count;
+    *exponent += moved;
+    *digits += (int)(p - (s + i));
+    return (size_t)(p - s);
+}
+
 /* Syntax of 4.1's decimal numbers, read into a decimal. 0 when well formed. */
 static int scan_decimal(const char *s, size_t n, decimal *d)
 {
     size_t i = 0;
-    int digits = 0, fraction_digits = 0;
+    int digits = 0;
     long exponent = 0;
-    memset(d, 0, sizeof *d);
+    digit_sink sink = {0, 0, 0};
+    d->negative = 0;
     if (i < n && (s[i] == '+' || s[i] == '-'))
         d->negative = s[i++] == '-';
-    for (; i < n && s[i] >= '0' && s[i] <= '9'; i++, digits++) {
-        if (d->digit_count == 0 && s[i] == '0')
-            continue;
-        if (d->digit_count < 19) {
-            d->mantissa = d->mantissa * 10 + (uint64_t)(s[i] - '0');
-            d->digit_count++;
-        } else {
-            d->truncated = 1;
-            exponent++;
-        }
-    }
-    if (i < n && s[i] == '.') {
-        for (i++; i < n && s[i] >= '0' && s[i] <= '9'; i++, fraction_digits++) {
-            if (d->digit_count == 0 && s[i] == '0') {
-                exponent--;
-                continue;
-            }
-            if (d->digit_count < 19) {
-                d->mantissa = d->mantissa * 10 + (uint64_t)(s[i] - '0');
-                d->digit_count++;
-                exponent--;
-            } else {
-                d->truncated = 1;
-            }
-        }
-    }
-    if (digits + fraction_digits == 0)
+    i = scan_digits(s, i, n, 0, &sink, &exponent, &digits);
+    if (i < n && s[i] == '.')
+        i = scan_digits(s, i + 1, n, 1, &sink, &exponent, &digits);
+    if (digits == 0)
         return -1;
     if (i < n && (s[i] == 'e' || s[i] == 'E')) {
         int exponent_negative = 0, exponent_digits = 0;
@@ -212,6 +261,9 @@ static int scan_decimal(const char *s, size_t n, decimal *d)
             return -1;
         exponent += exponent_negative ? -written : written;
     }
+    d->mantissa = sink.mantissa;
+    d->digit_count = sink.count;
+    d->truncated = sink.truncated;
     d->exponent = exponent;
     return i == n ? 0 : -1;
 }

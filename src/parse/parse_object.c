@@ -512,11 +512,13 @@ static object *shape_section(parser *p, const shape_syntax *syntax)
         int which = parse_keyword_index(p, &list);
         if (which >= 0) {
             char found[80];
-            token_quote(&p->tok, found, sizeof found);
-            if (b.general_seen)
+            int late = b.general_seen, repeated = syntax->item != trianglelist_item && (seen & (1ul << which));
+            if (late || repeated)
+                token_quote(&p->tok, found, sizeof found);
+            if (late)
                 parse_warn(p, p->tok.loc, "'%s' comes after the general keywords of this %s (line %d); shape keywords should come first (4.1)",
                            found, syntax->kind, b.general_loc.line);
-            if (syntax->item != trianglelist_item && (seen & (1ul << which)))
+            if (repeated)
                 parse_warn(p, p->tok.loc, "'%s' is given more than once in this %s; the last one is used", found,
                            syntax->kind);
             seen |= 1ul << which;
@@ -560,12 +562,12 @@ static object *csg_member(parser *p)
 {
     const shape_syntax *syntax = find_shape(&p->tok);
     char found[80];
-    token_quote(&p->tok, found, sizeof found);
     if (syntax && !syntax->closed)
         parse_error(p, p->tok.loc, "a %s cannot be part of a Csg: it has no inside and no outside (4.3)", syntax->kind);
     if (!syntax && !token_is(&p->tok, "csg:")) {
         if (p->tok.kind == TOKEN_EOF)
             parse_error(p, p->tok.loc, "unexpected end of file in Csg: expected a shape (Sphere:, Box:, ...)");
+        token_quote(&p->tok, found, sizeof found);
         parse_error(p, p->tok.loc, "expected a shape (Plane:, Sphere:, Ellipsoid:, Box:, Cylinder:, Cone: or Csg:) in Csg but found '%s'",
                     found);
     }
@@ -598,7 +600,8 @@ static object *csg_section(parser *p)
         int which = parse_keyword_index(p, &csg_operator_keywords);
         if (which >= 0) {
             char found[80];
-            token_quote(&p->tok, found, sizeof found);
+            if (b.general_seen || (family >= 0 && operator_family(which) != family))
+                token_quote(&p->tok, found, sizeof found);
             if (b.general_seen)
                 parse_error(p, p->tok.loc, "'%s' after the general keywords of this Csg (line %d): shapes and operators come first",
                             found, b.general_loc.line);

@@ -127,6 +127,25 @@ void parse_texture_transform_section(parser *p, warp *w)
 /* No fixed limit (RayLab had 10); the entries grow as they are read. */
 #define COLORMAP_MAX_ENTRIES 1000000L
 
+/* 4.4.2: positions ascend from 0.0 at the first entry to 1.0 at the last. */
+static void check_colormap_position(parser *p, srcloc loc, const colormap *map, long i, long count, double position)
+{
+    char here[40], before[40];
+    if (i == 0 && position != 0.0) {
+        parse_format_number(position, here, sizeof here);
+        parse_error(p, loc, "the first colormap entry must be at 0.0, not %s (4.4.2)", here);
+    }
+    if (i > 0 && position < map->entries[i - 1].position) {
+        parse_format_number(position, here, sizeof here);
+        parse_format_number(map->entries[i - 1].position, before, sizeof before);
+        parse_error(p, loc, "colormap entries must be in ascending order: %s comes after %s (4.4.2)", here, before);
+    }
+    if (i == count - 1 && position != 1.0) {
+        parse_format_number(position, here, sizeof here);
+        parse_error(p, loc, "the last colormap entry must be at 1.0, not %s (4.4.2)", here);
+    }
+}
+
 static void colormap_item(parser *p, texture *t)
 {
     long count = parse_integer_in(p, "the number of colormap entries", 2, COLORMAP_MAX_ENTRIES);
@@ -137,29 +156,16 @@ static void colormap_item(parser *p, texture *t)
     colormap_free(&t->map);
     for (i = 0; i < count; i++) {
         srcloc loc = p->tok.loc;
-        char what[128], here[40], before[40];
-        double position;
+        double position = parse_counted_number_in(p, "the position of colormap entry", i + 1, count, 0.0, 1.0);
         colormap_entry *grown;
-        snprintf(what, sizeof what, "the position of colormap entry %ld of %ld", i + 1, count);
-        position = parse_number_in(p, what, 0.0, 1.0);
-        parse_format_number(position, here, sizeof here);
-        if (i == 0 && position != 0.0)
-            parse_error(p, loc, "the first colormap entry must be at 0.0, not %s (4.4.2)", here);
-        if (i > 0 && position < t->map.entries[i - 1].position) {
-            parse_format_number(t->map.entries[i - 1].position, before, sizeof before);
-            parse_error(p, loc, "colormap entries must be in ascending order: %s comes after %s (4.4.2)", here,
-                        before);
-        }
-        if (i == count - 1 && position != 1.0)
-            parse_error(p, loc, "the last colormap entry must be at 1.0, not %s (4.4.2)", here);
+        check_colormap_position(p, loc, &t->map, i, count, position);
         grown = rl_grow_array(t->map.entries, &capacity, (int)i + 1, sizeof *t->map.entries);
         if (!grown)
             parse_out_of_memory(p);
         t->map.entries = grown;
         t->map.entries[i].position = position;
         t->map.count = (int)i; /* the colour is not read yet */
-        snprintf(what, sizeof what, "the colour of colormap entry %ld of %ld", i + 1, count);
-        t->map.entries[i].color = parse_color(p, what);
+        t->map.entries[i].color = parse_counted_color(p, "the colour of colormap entry", i + 1, count);
         t->map.count = (int)i + 1;
     }
 }
@@ -170,7 +176,6 @@ static void pattern_item(parser *p, texture *t)
 {
     char name[32], found[80];
     size_t i;
-    token_quote(&p->tok, found, sizeof found);
     if (p->tok.kind == TOKEN_WORD && p->tok.length < sizeof name) {
         for (i = 0; i < p->tok.length; i++) {
             char c = p->tok.text[i];
@@ -182,6 +187,7 @@ static void pattern_item(parser *p, texture *t)
             return;
         }
     }
+    token_quote(&p->tok, found, sizeof found);
     parse_error(p, p->tok.loc, "unknown pattern '%s': expected checker, circles, rings, spots, gradient, squares, marble, softmarble, blurb, mandel, wood, angular or none (4.4.3)",
                 found);
 }
@@ -213,16 +219,17 @@ static void image_file(parser *p, image_map *m, int which, int *has_file)
 static void image_mapping_item(parser *p, image_map *m)
 {
     char found[80];
-    token_quote(&p->tok, found, sizeof found);
     if (parse_test_next(p, "planar"))
         m->mapping = MAPPING_PLANAR;
     else if (parse_test_next(p, "spherical"))
         m->mapping = MAPPING_SPHERICAL;
     else if (parse_test_next(p, "cylindrical"))
         m->mapping = MAPPING_CYLINDRICAL;
-    else
+    else {
+        token_quote(&p->tok, found, sizeof found);
         parse_error(p, p->tok.loc, "unknown map type '%s': expected planar, spherical or cylindrical (4.4.11.4)",
                     found);
+    }
 }
 
 static void image_section(parser *p, texture *t)

@@ -145,24 +145,73 @@ void parse_enter(parser *p, const token *opener)
 
 void parse_leave(parser *p) { p->depth--; }
 
-/* ---- values ---- */
+/* ---- values ----
+ * A value's name ("the sphere's centre (x)", "the colour of colormap entry
+ * 3 of 5 (green)") and the found token are formatted only when an error or
+ * warning is reported: reading a good value formats nothing. */
+
+typedef struct value_name {
+    const char *what;    /* "the sphere's centre", "the colour of colormap entry" */
+    long entry, entries; /* when entries > 0, " 3 of 5" follows what */
+    const char *part;    /* "x", "green", or NULL */
+} value_name;
+
+static value_name plain_name(const char *what)
+{
+    value_name n;
+    n.what = what;
+    n.entry = n.entries = 0;
+    n.part = NULL;
+    return n;
+}
+
+static value_name part_name(const value_name *whole, const char *part)
+{
+    value_name n = *whole;
+    n.part = part;
+    return n;
+}
+
+static void format_value_name(const value_name *n, char *buffer, size_t size)
+{
+    char counted[160];
+    if (n->entries > 0)
+        snprintf(counted, sizeof counted, "%s %ld of %ld", n->what, n->entry, n->entries);
+    else
+        snprintf(counted, sizeof counted, "%s", n->what);
+    if (n->part)
+        snprintf(buffer, size, "%s (%s)", counted, n->part);
+    else
+        snprintf(buffer, size, "%s", counted);
+}
+
+static void number_error(parser *p, const value_name *name, const char *why)
+{
+    char found[80], what[200];
+    token_quote(&p->tok, found, sizeof found);
+    format_value_name(name, what, sizeof what);
+    if (p->tok.kind != TOKEN_WORD)
+        parse_error(p, p->tok.loc, "expected a number for %s but found '%s'", what, found);
+    if (memchr(p->tok.text, '#', p->tok.length) || memchr(p->tok.text, ';', p->tok.length))
+        parse_error(p, p->tok.loc, "expected a number for %s but found '%s' (a comment must be separated from a number by white space, 4.13)",
+                    what, found);
+    parse_error(p, p->tok.loc, "expected a number for %s but found '%s': %s", what, found, why);
+}
+
+static double named_number(parser *p, const value_name *name)
+{
+    double value = 0.0;
+    const char *why = NULL;
+    if (p->tok.kind != TOKEN_WORD || token_number(&p->tok, &value, &why) != 0)
+        number_error(p, name, why);
+    parse_next(p);
+    return value;
+}
 
 double parse_number(parser *p, const char *what)
 {
-    double value;
-    const char *why;
-    char found[80];
-    token_quote(&p->tok, found, sizeof found);
-    if (p->tok.kind != TOKEN_WORD)
-        parse_error(p, p->tok.loc, "expected a number for %s but found '%s'", what, found);
-    if (token_number(&p->tok, &value, &why) != 0) {
-        if (memchr(p->tok.text, '#', p->tok.length) || memchr(p->tok.text, ';', p->tok.length))
-            parse_error(p, p->tok.loc, "expected a number for %s but found '%s' (a comment must be separated from a number by white space, 4.13)",
-                        what, found);
-        parse_error(p, p->tok.loc, "expected a number for %s but found '%s': %s", what, found, why);
-    }
-    parse_next(p);
-    return value;
+    value_name name = plain_name(what);
+    return named_number(p, &name);
 }
 
 /* The shortest of %.15g and %.17g that reads back as the same number. */
@@ -173,86 +222,111 @@ void parse_format_number(double value, char *buffer, size_t size)
         snprintf(buffer, size, "%.17g", value);
 }
 
-static void range_error(parser *p, srcloc loc, const char *what, double value, const char *range)
+static void range_error(parser *p, srcloc loc, const value_name *name, double value, const char *range)
 {
-    char number[40];
+    char number[40], what[200];
     parse_format_number(value, number, sizeof number);
+    format_value_name(name, what, sizeof what);
     parse_error(p, loc, "%s must be %s, not %s", what, range, number);
+}
+
+static double named_number_in(parser *p, const value_name *name, double lo, double hi)
+{
+    srcloc loc = p->tok.loc;
+    double v = named_number(p, name);
+    if (v < lo || v > hi) {
+        char range[96], low[40], high[40];
+        parse_format_number(lo, low, sizeof low);
+        parse_format_number(hi, high, sizeof high);
+        snprintf(range, sizeof range, "between %s and %s", low, high);
+        range_error(p, loc, name, v, range);
+    }
+    return v;
 }
 
 double parse_number_in(parser *p, const char *what, double lo, double hi)
 {
+    value_name name = plain_name(what);
+    return named_number_in(p, &name, lo, hi);
+}
+
+double parse_counted_number_in(parser *p, const char *what, long entry, long entries, double lo, double hi)
+{
+    value_name name = plain_name(what);
+    name.entry = entry;
+    name.entries = entries;
+    return named_number_in(p, &name, lo, hi);
+}
+
+static double named_positive(parser *p, const value_name *name)
+{
     srcloc loc = p->tok.loc;
-    double v = parse_number(p, what);
-    char range[96], low[40], high[40];
-    if (v < lo || v > hi) {
-        parse_format_number(lo, low, sizeof low);
-        parse_format_number(hi, high, sizeof high);
-        snprintf(range, sizeof range, "between %s and %s", low, high);
-        range_error(p, loc, what, v, range);
-    }
+    double v = named_number(p, name);
+    if (!(v > 0.0))
+        range_error(p, loc, name, v, "greater than 0");
     return v;
 }
 
 double parse_positive(parser *p, const char *what)
 {
-    srcloc loc = p->tok.loc;
-    double v = parse_number(p, what);
-    if (!(v > 0.0))
-        range_error(p, loc, what, v, "greater than 0");
-    return v;
+    value_name name = plain_name(what);
+    return named_positive(p, &name);
 }
 
 double parse_non_negative(parser *p, const char *what)
 {
+    value_name name = plain_name(what);
     srcloc loc = p->tok.loc;
-    double v = parse_number(p, what);
+    double v = named_number(p, &name);
     if (v < 0.0)
-        range_error(p, loc, what, v, "0 or more");
+        range_error(p, loc, &name, v, "0 or more");
     return v;
+}
+
+static void integer_error(parser *p, const char *what, const char *why)
+{
+    char found[80];
+    token_quote(&p->tok, found, sizeof found);
+    if (p->tok.kind != TOKEN_WORD)
+        parse_error(p, p->tok.loc, "expected a whole number for %s but found '%s'", what, found);
+    parse_error(p, p->tok.loc, "expected a whole number for %s but found '%s': %s", what, found, why);
 }
 
 long parse_integer_in(parser *p, const char *what, long lo, long hi)
 {
-    long value;
-    const char *why;
-    char found[80];
+    long value = 0;
+    const char *why = NULL;
     srcloc loc = p->tok.loc;
-    token_quote(&p->tok, found, sizeof found);
-    if (p->tok.kind != TOKEN_WORD)
-        parse_error(p, loc, "expected a whole number for %s but found '%s'", what, found);
-    if (token_integer(&p->tok, &value, &why) != 0)
-        parse_error(p, loc, "expected a whole number for %s but found '%s': %s", what, found, why);
+    if (p->tok.kind != TOKEN_WORD || token_integer(&p->tok, &value, &why) != 0)
+        integer_error(p, what, why);
     if (value < lo || value > hi)
         parse_error(p, loc, "%s must be between %ld and %ld, not %ld", what, lo, hi, value);
     parse_next(p);
     return value;
 }
 
-static vec3 parse_three(parser *p, const char *what, const char *const names[3])
+static const char *const xyz_names[3] = {"x", "y", "z"};
+
+vec3 parse_vec3(parser *p, const char *what)
 {
-    char part[160];
+    value_name name = plain_name(what);
+    value_name x = part_name(&name, xyz_names[0]), y = part_name(&name, xyz_names[1]),
+               z = part_name(&name, xyz_names[2]);
     double v[3];
-    int i;
-    for (i = 0; i < 3; i++) {
-        snprintf(part, sizeof part, "%s (%s)", what, names[i]);
-        v[i] = parse_number(p, part);
-    }
+    v[0] = named_number(p, &x);
+    v[1] = named_number(p, &y);
+    v[2] = named_number(p, &z);
     return vec3_make(v[0], v[1], v[2]);
 }
 
-static const char *const xyz_names[3] = {"x", "y", "z"};
-
-vec3 parse_vec3(parser *p, const char *what) { return parse_three(p, what, xyz_names); }
-
 vec3 parse_positive_vec3(parser *p, const char *what)
 {
-    char part[160];
+    value_name name = plain_name(what), part;
     double v[3];
     int i;
     for (i = 0; i < 3; i++) {
-        snprintf(part, sizeof part, "%s (%s)", what, xyz_names[i]);
-        v[i] = parse_positive(p, part);
+        part = part_name(&name, xyz_names[i]);
+        v[i] = named_positive(p, &part);
     }
     return vec3_make(v[0], v[1], v[2]);
 }
@@ -266,18 +340,32 @@ vec3 parse_nonzero_vec3(parser *p, const char *what)
     return v;
 }
 
-rgb parse_color(parser *p, const char *what)
+static rgb named_color(parser *p, const value_name *name)
 {
     static const char *const names[3] = {"red", "green", "blue"};
-    char part[160];
+    value_name part;
     double v[3];
     int i;
     /* 4.1: each colour component ranges from 0.0 to 1.0. */
     for (i = 0; i < 3; i++) {
-        snprintf(part, sizeof part, "%s (%s)", what, names[i]);
-        v[i] = parse_number_in(p, part, 0.0, 1.0);
+        part = part_name(name, names[i]);
+        v[i] = named_number_in(p, &part, 0.0, 1.0);
     }
     return rgb_make(v[0], v[1], v[2]);
+}
+
+rgb parse_color(parser *p, const char *what)
+{
+    value_name name = plain_name(what);
+    return named_color(p, &name);
+}
+
+rgb parse_counted_color(parser *p, const char *what, long entry, long entries)
+{
+    value_name name = plain_name(what);
+    name.entry = entry;
+    name.entries = entries;
+    return named_color(p, &name);
 }
 
 const char *parse_file_name(parser *p, const char *what)
@@ -328,15 +416,16 @@ enum {
 static void parse_format(parser *p, globals *g)
 {
     char name[32], found[80];
-    size_t i;
-    token_quote(&p->tok, found, sizeof found);
-    if (p->tok.kind != TOKEN_WORD || p->tok.length >= sizeof name)
+    size_t i = 0;
+    if (p->tok.kind == TOKEN_WORD && p->tok.length < sizeof name) {
+        for (i = 0; i < p->tok.length; i++)
+            name[i] = (char)(p->tok.text[i] >= 'A' && p->tok.text[i] <= 'Z' ? p->tok.text[i] - 'A' + 'a' : p->tok.text[i]);
+        name[i] = '\0';
+    }
+    if (p->tok.kind != TOKEN_WORD || p->tok.length >= sizeof name || image_format_from_name(name, &g->format) != 0) {
+        token_quote(&p->tok, found, sizeof found);
         parse_error(p, p->tok.loc, "unknown format '%s': expected iff, tga, ppm, png or none", found);
-    for (i = 0; i < p->tok.length; i++)
-        name[i] = (char)(p->tok.text[i] >= 'A' && p->tok.text[i] <= 'Z' ? p->tok.text[i] - 'A' + 'a' : p->tok.text[i]);
-    name[i] = '\0';
-    if (image_format_from_name(name, &g->format) != 0)
-        parse_error(p, p->tok.loc, "unknown format '%s': expected iff, tga, ppm, png or none", found);
+    }
     g->format_loc = p->tok.loc;
     parse_next(p);
 }
@@ -346,13 +435,14 @@ static void parse_format(parser *p, globals *g)
 static void parse_rendermethod(parser *p, globals *g)
 {
     char found[80];
-    token_quote(&p->tok, found, sizeof found);
     if (parse_test_next(p, "quickscan") || parse_test_next(p, "quick"))
         g->quickscan = 1;
     else if (parse_test_next(p, "trace"))
         g->quickscan = 0;
-    else
+    else {
+        token_quote(&p->tok, found, sizeof found);
         parse_error(p, p->tok.loc, "unknown render method '%s': expected quickscan, quick or trace", found);
+    }
 }
 
 static void global_item(parser *p, globals *g, int which)
@@ -669,15 +759,32 @@ int scene_parse_text(const char *name, const char *text, size_t size, scene **ou
     return 0;
 }
 
+/* The size of a file that can seek (a regular file), or 0 when it cannot
+ * be told (a pipe): a hint for the buffer, so that a file is read in one
+ * go into a buffer of its size plus one byte (the read that finds the end). */
+static size_t scene_file_size_hint(FILE *f)
+{
+    long size;
+    if (fseek(f, 0, SEEK_END) != 0)
+        return 0;
+    size = ftell(f);
+    if (fseek(f, 0, SEEK_SET) != 0 || size < 0 || size >= PARSER_MAX_FILE_SIZE) {
+        clearerr(f);
+        return 0;
+    }
+    return (size_t)size + 1;
+}
+
 static char *read_scene_file(const char *path, size_t *size, rl_error *err)
 {
     FILE *f = fopen(path, "rb");
     char *data = NULL;
-    size_t used = 0, capacity = 0;
+    size_t used = 0, capacity = 0, first_capacity;
     if (!f) {
         rl_error_set(err, srcloc_file(path), "cannot open the scene file: %s", strerror(errno));
         return NULL;
     }
+    first_capacity = scene_file_size_hint(f);
     for (;;) {
         size_t n;
         if (used == capacity) {
@@ -686,7 +793,7 @@ static char *read_scene_file(const char *path, size_t *size, rl_error *err)
                 rl_error_set(err, srcloc_file(path), "the scene file is larger than %ld bytes", PARSER_MAX_FILE_SIZE);
                 break;
             }
-            capacity = capacity ? capacity * 2 : 65536;
+            capacity = capacity ? capacity * 2 : first_capacity > 0 ? first_capacity : 65536;
             grown = realloc(data, capacity);
             if (!grown) {
                 rl_error_set(err, srcloc_file(path), "out of memory reading the scene file");

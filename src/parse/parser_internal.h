@@ -61,6 +61,10 @@ vec3 parse_vec3(parser *p, const char *what);
 vec3 parse_positive_vec3(parser *p, const char *what);   /* each > 0 */
 vec3 parse_nonzero_vec3(parser *p, const char *what);    /* not all 0 */
 rgb parse_color(parser *p, const char *what);            /* each 0..1 */
+/* The same for the entry-th of `entries` values (colormap entries): the
+ * message names "<what> <entry> of <entries>". */
+double parse_counted_number_in(parser *p, const char *what, long entry, long entries, double lo, double hi);
+rgb parse_counted_color(parser *p, const char *what, long entry, long entries);
 /* A file name: the next word exactly as written (case kept). */
 const char *parse_file_name(parser *p, const char *what);
 

@@ -91,6 +91,9 @@ static const error_case cases[] = {
     {"Sphere: texture: colormap 3 0 1 1 1 1 0 0 0 :end :end" L, 1, 45, "expected a number for the position of colormap entry 3 of 3 but found ':end'"},
     {"Sphere: texture: colormap 1 0 1 1 1 :end :end" L, 1, 27, "the number of colormap entries must be between 2 and"},
     {"Sphere: texture: colormap 2 0 1 1 :end :end" L, 1, 35, "the colour of colormap entry 1 of 2 (blue) but found ':end'"},
+    {"Sphere: texture: colormap 2 0 1 2 1 1 0 0 0 :end :end" L, 1, 33, "the colour of colormap entry 1 of 2 (green) must be between 0 and 1, not 2"},
+    {"Sphere: texture: colormap 2 0 1 1 1 1.5 0 0 0 :end :end" L, 1, 37, "the position of colormap entry 2 of 2 must be between 0 and 1, not 1.5"},
+    {"Sphere: centre 1 x 3 :end" L, 1, 18, "expected a number for the sphere's centre (y) but found 'x': not a number"},
     /* transforms */
     {"Sphere: transform: whirl 2.5 0.3 :end :end" L, 1, 20, "whirl is a texture transform (4.6.4): it cannot transform an object"},
     {"Sphere: transform: twist 2 :end :end" L, 1, 20, "twist is a texture transform"},
