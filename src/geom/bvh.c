@@ -13,8 +13,11 @@
 /* Wald 2007 finds 16 bins nearly as good as a full sweep. */
 #define BVH_BINS 16
 
+/* The items' boxes are sorted with their indices (boxes[i] is the box of
+ * item order[i]), so that each pass over a node's items reads memory in
+ * order instead of jumping through the index. */
 typedef struct build_state {
-    const bbox *boxes;
+    bbox *boxes;
     int *order;
     bvh_node *nodes; /* grown on demand: leaves of several items need far fewer than 2n - 1 */
     int node_count, node_capacity, item_count;
@@ -23,17 +26,18 @@ typedef struct build_state {
     const bvh_build_options *options;
 } build_state;
 
+/* The range of centroids along each axis, and the bounds of the boxes. */
+typedef struct range_bounds {
+    bbox box, centroids;
+} range_bounds;
+
 typedef struct split {
     int axis;     /* -1: no split found */
     int bin;      /* items in bins below go left */
     double cost;  /* SAH cost of splitting */
     int use_area; /* measure with surface area (else with extent sums) */
+    bbox left_box, right_box; /* the children's bounds: unions of their bins */
 } split;
-
-/* The range of centroids along each axis, and the bounds of the boxes. */
-typedef struct range_bounds {
-    bbox box, centroids;
-} range_bounds;
 
 /* Union and point inclusion by plain comparisons: the builder's boxes are
  * finite, and fmin/fmax (whose NaN rules keep them out of line) took a
@@ -49,7 +53,17 @@ static bbox finite_union(bbox a, bbox b)
 
 static bbox finite_add_point(bbox a, vec3 p) { return finite_union(a, bbox_make(p, p)); }
 
-static vec3 item_centroid(const build_state *st, int item) { return bbox_centre(st->boxes[item]); }
+static vec3 centroid_at(const build_state *st, int position) { return bbox_centre(st->boxes[position]); }
+
+static void swap_items(build_state *st, int i, int j)
+{
+    int index = st->order[i];
+    bbox box = st->boxes[i];
+    st->order[i] = st->order[j];
+    st->order[j] = index;
+    st->boxes[i] = st->boxes[j];
+    st->boxes[j] = box;
+}
 
 static range_bounds bounds_of_range(const build_state *st, int begin, int end)
 {
@@ -58,9 +72,8 @@ static range_bounds bounds_of_range(const build_state *st, int begin, int end)
     rb.box = bbox_empty();
     rb.centroids = bbox_empty();
     for (i = begin; i < end; i++) {
-        int item = st->order[i];
-        rb.box = finite_union(rb.box, st->boxes[item]);
-        rb.centroids = finite_add_point(rb.centroids, item_centroid(st, item));
+        rb.box = finite_union(rb.box, st->boxes[i]);
+        rb.centroids = finite_add_point(rb.centroids, centroid_at(st, i));
     }
     return rb;
 }
@@ -119,8 +132,7 @@ static void fill_bins(const build_state *st, int begin, int end, const range_bou
         }
     }
     for (i = begin; i < end; i++) {
-        int item = st->order[i];
-        bbox box = st->boxes[item];
+        bbox box = st->boxes[i];
         vec3 c = bbox_centre(box);
         for (axis = 0; axis < 3; axis++) {
             int bin;
@@ -134,32 +146,42 @@ static void fill_bins(const build_state *st, int begin, int end, const range_bou
 }
 
 /* The best of the BVH_BINS - 1 planes along one axis (Wald 2007, 4.2):
- * a sweep from the right, then one from the left. */
+ * a sweep from the right, then one from the left. An empty bin adds
+ * nothing to a union, and a plane just after an empty bin splits the items
+ * as the one before it did (the same cost, which never wins the strict
+ * comparison), so the sweeps visit only the bins that hold items: in the
+ * many small nodes near the leaves most bins are empty. */
 static void best_split_on_axis(const build_state *st, const binning *b, int axis, double node_measure, split *best)
 {
     bbox right_box[BVH_BINS], left = bbox_empty();
-    int right_count[BVH_BINS], i, left_count = 0;
-    right_box[BVH_BINS - 1] = b->box[axis][BVH_BINS - 1];
-    right_count[BVH_BINS - 1] = b->count[axis][BVH_BINS - 1];
-    for (i = BVH_BINS - 2; i >= 0; i--) {
-        right_box[i] = finite_union(right_box[i + 1], b->box[axis][i]);
-        right_count[i] = right_count[i + 1] + b->count[axis][i];
+    int right_count[BVH_BINS], filled[BVH_BINS], n = 0, i, left_count = 0;
+    for (i = 0; i < BVH_BINS; i++)
+        if (b->count[axis][i] > 0)
+            filled[n++] = i;
+    if (n < 2)
+        return;
+    /* right_box[m], right_count[m]: the bins filled[m ..] */
+    right_box[n - 1] = b->box[axis][filled[n - 1]];
+    right_count[n - 1] = b->count[axis][filled[n - 1]];
+    for (i = n - 2; i >= 1; i--) {
+        right_box[i] = finite_union(right_box[i + 1], b->box[axis][filled[i]]);
+        right_count[i] = right_count[i + 1] + b->count[axis][filled[i]];
     }
-    for (i = 1; i < BVH_BINS; i++) {
+    for (i = 0; i + 1 < n; i++) {
         double cost;
-        left = finite_union(left, b->box[axis][i - 1]);
-        left_count += b->count[axis][i - 1];
-        if (left_count == 0 || right_count[i] == 0)
-            continue;
+        left = finite_union(left, b->box[axis][filled[i]]);
+        left_count += b->count[axis][filled[i]];
         cost = st->options->traversal_cost +
                st->options->intersection_cost *
                    (box_measure(left, best->use_area) * left_count +
-                    box_measure(right_box[i], best->use_area) * right_count[i]) /
+                    box_measure(right_box[i + 1], best->use_area) * right_count[i + 1]) /
                    node_measure;
         if (best->axis < 0 || cost < best->cost) {
             best->axis = axis;
-            best->bin = i;
+            best->bin = filled[i] + 1; /* the plane just after the bin */
             best->cost = cost;
+            best->left_box = left;
+            best->right_box = right_box[i + 1];
         }
     }
 }
@@ -184,18 +206,27 @@ static split best_sah_split(const build_state *st, int begin, int end, const ran
     return best;
 }
 
-/* Moves the items of bins below s->bin to the front; returns the middle. */
-static int partition_by_bin(build_state *st, int begin, int end, const range_bounds *rb, const split *s)
+/* Moves the items of bins below s->bin to the front; returns the middle.
+ * The children's boxes are the unions of their bins (every item's box went
+ * into the bin of its centroid, which is the bin it is sorted by here), and
+ * their centroid ranges are gathered as the items are sorted, so that no
+ * child needs another pass over its items to find its bounds. */
+static int partition_by_bin(build_state *st, int begin, int end, const range_bounds *rb, const split *s,
+                            range_bounds *left, range_bounds *right)
 {
     double lo = vec3_get(rb->centroids.lo, s->axis), scale = bin_scale(&rb->centroids, s->axis);
     int i = begin, j = end - 1;
+    left->box = s->left_box;
+    right->box = s->right_box;
+    left->centroids = right->centroids = bbox_empty();
     while (i <= j) {
-        if (centroid_bin(vec3_get(item_centroid(st, st->order[i]), s->axis), lo, scale) < s->bin) {
+        vec3 c = centroid_at(st, i);
+        if (centroid_bin(vec3_get(c, s->axis), lo, scale) < s->bin) {
+            left->centroids = finite_add_point(left->centroids, c);
             i++;
         } else {
-            int swap = st->order[i];
-            st->order[i] = st->order[j];
-            st->order[j] = swap;
+            right->centroids = finite_add_point(right->centroids, c);
+            swap_items(st, i, j);
             j--;
         }
     }
@@ -204,14 +235,7 @@ static int partition_by_bin(build_state *st, int begin, int end, const range_bou
 
 static double centroid_on(const build_state *st, int position, int axis)
 {
-    return vec3_get(item_centroid(st, st->order[position]), axis);
-}
-
-static void swap_order(build_state *st, int i, int j)
-{
-    int swap = st->order[i];
-    st->order[i] = st->order[j];
-    st->order[j] = swap;
+    return vec3_get(centroid_at(st, position), axis);
 }
 
 /* Quickselect (Hoare 1961): puts the item whose centroid has rank `middle`
@@ -230,7 +254,7 @@ static void select_median(build_state *st, int begin, int end, int middle, int a
             while (centroid_on(st, j, axis) > pivot)
                 j--;
             if (i <= j)
-                swap_order(st, i++, j--);
+                swap_items(st, i++, j--);
         }
         if (middle <= j)
             hi = j;
@@ -254,10 +278,12 @@ static void make_leaf(build_state *st, int node, int begin, int end, bbox box)
     st->nodes[node].count = end - begin;
 }
 
-/* Where to split [begin, end), or end when it should be a leaf. */
-static int choose_split(build_state *st, int begin, int end, int depth, const range_bounds *rb)
+/* Where to split [begin, end), or end when it should be a leaf; fills the
+ * children's bounds when it splits. */
+static int choose_split(build_state *st, int begin, int end, int depth, const range_bounds *rb, range_bounds *left,
+                        range_bounds *right)
 {
-    int count = end - begin, max_leaf = st->options->max_leaf_items;
+    int count = end - begin, max_leaf = st->options->max_leaf_items, middle;
     split s;
     if (count <= 1)
         return end;
@@ -265,7 +291,7 @@ static int choose_split(build_state *st, int begin, int end, int depth, const ra
         double leaf_cost = st->options->intersection_cost * count;
         s = best_sah_split(st, begin, end, rb);
         if (s.axis >= 0 && (s.cost < leaf_cost || count > max_leaf))
-            return partition_by_bin(st, begin, end, rb, &s);
+            return partition_by_bin(st, begin, end, rb, &s, left, right);
         if (count <= max_leaf)
             return end;
     }
@@ -273,8 +299,11 @@ static int choose_split(build_state *st, int begin, int end, int depth, const ra
         return end;
     /* Too many items and no useful plane (they coincide), or too deep:
      * halve at the median, which bounds the depth. */
-    select_median(st, begin, end, begin + count / 2, largest_axis(rb->centroids));
-    return begin + count / 2;
+    middle = begin + count / 2;
+    select_median(st, begin, end, middle, largest_axis(rb->centroids));
+    *left = bounds_of_range(st, begin, middle);
+    *right = bounds_of_range(st, middle, end);
+    return middle;
 }
 
 /* A new node's index, or -1 when the array cannot grow. It grows by half
@@ -297,34 +326,35 @@ static int new_node(build_state *st)
     return st->node_count++;
 }
 
-static void build_node(build_state *st, int node, int begin, int end, int depth)
+static void build_node(build_state *st, int node, int begin, int end, int depth, const range_bounds *rb)
 {
-    range_bounds rb = bounds_of_range(st, begin, end);
-    int middle = choose_split(st, begin, end, depth, &rb);
+    range_bounds left_rb, right_rb;
+    int middle = choose_split(st, begin, end, depth, rb, &left_rb, &right_rb);
     int left, right;
     if (depth > st->depth)
         st->depth = depth;
     if (middle == end || middle == begin) {
-        make_leaf(st, node, begin, end, rb.box);
+        make_leaf(st, node, begin, end, rb->box);
         return;
     }
     /* Nodes are reached by index only: the array may move as it grows. */
-    bvh_node_set_box(&st->nodes[node], rb.box);
+    bvh_node_set_box(&st->nodes[node], rb->box);
     st->nodes[node].count = 0;
     left = new_node(st); /* always node + 1: depth-first layout */
     if (left < 0)
         return;
-    build_node(st, left, begin, middle, depth + 1);
+    build_node(st, left, begin, middle, depth + 1, &left_rb);
     right = new_node(st);
     if (right < 0)
         return;
     st->nodes[node].first = right;
-    build_node(st, right, middle, end, depth + 1);
+    build_node(st, right, middle, end, depth + 1, &right_rb);
 }
 
-int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_options *options)
+int bvh_build_in_place(bvh *out, bbox *item_boxes, int item_count, const bvh_build_options *options)
 {
     build_state st;
+    range_bounds root;
     bvh_node *shrunk;
     int i;
     memset(out, 0, sizeof *out);
@@ -350,7 +380,8 @@ int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_
         bvh_free(out);
         return -1;
     }
-    build_node(&st, 0, 0, item_count, 0);
+    root = bounds_of_range(&st, 0, item_count);
+    build_node(&st, 0, 0, item_count, 0, &root);
     if (st.out_of_memory) {
         free(st.nodes);
         bvh_free(out);
@@ -362,6 +393,23 @@ int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_
     out->item_count = item_count;
     out->depth = st.depth;
     return 0;
+}
+
+int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_options *options)
+{
+    bbox *copy;
+    int status;
+    if (item_count <= 0)
+        return bvh_build_in_place(out, NULL, item_count, options);
+    copy = rl_malloc_array((size_t)item_count, sizeof *copy);
+    if (!copy) {
+        memset(out, 0, sizeof *out);
+        return -1;
+    }
+    memcpy(copy, item_boxes, (size_t)item_count * sizeof *copy);
+    status = bvh_build_in_place(out, copy, item_count, options);
+    free(copy);
+    return status;
 }
 
 void bvh_free(bvh *b)

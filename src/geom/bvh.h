@@ -56,6 +56,9 @@ typedef struct bvh_build_options {
 /* Builds over item_count finite boxes. Returns 0, or -1 when out of memory
  * (out is then empty). item_count 0 gives an empty tree. */
 int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_options *options);
+/* The same tree, built in the caller's array (no copy): item_boxes is left
+ * in leaf order, item_boxes[i] the box of item order[i]. */
+int bvh_build_in_place(bvh *out, bbox *item_boxes, int item_count, const bvh_build_options *options);
 void bvh_free(bvh *b);
 
 /* A ray prepared for slab tests: reciprocal direction, with +-infinity

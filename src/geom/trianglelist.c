@@ -223,13 +223,18 @@ static void compact_node(mesh_node *out, const bvh_node *in)
     out->count = (uint32_t)in->count;
 }
 
+/* fmin and fmax by comparisons (libm's are calls): a NaN gives way to the
+ * other operand, as there. */
+static double lower(double a, double b) { return b < a || a != a ? b : a; }
+static double higher(double a, double b) { return b > a || a != a ? b : a; }
+
+
 static bbox mesh_triangle_box(const trianglelist_shape *list, long i)
 {
-    bbox b = bbox_empty();
-    int k;
-    for (k = 0; k < 3; k++)
-        b = bbox_add_point(b, mesh_corner(list, i, k));
-    return b;
+    vec3 a = mesh_corner(list, i, 0), b = mesh_corner(list, i, 1), c = mesh_corner(list, i, 2);
+    return bbox_make(vec3_make(lower(lower(a.x, b.x), c.x), lower(lower(a.y, b.y), c.y), lower(lower(a.z, b.z), c.z)),
+                     vec3_make(higher(higher(a.x, b.x), c.x), higher(higher(a.y, b.y), c.y),
+                               higher(higher(a.z, b.z), c.z)));
 }
 
 /* Reorders the triangles into leaf order and keeps the compact nodes. */
@@ -261,7 +266,7 @@ static int build_hierarchy(trianglelist_shape *list, rl_error *err)
     if (boxes) {
         for (i = 0; i < list->triangle_count; i++)
             boxes[i] = mesh_triangle_box(list, i);
-        status = bvh_build(&tree, boxes, (int)list->triangle_count, &mesh_bvh_options);
+        status = bvh_build_in_place(&tree, boxes, (int)list->triangle_count, &mesh_bvh_options);
         free(boxes); /* before the compact copy: it lowers the peak */
         if (status == 0) {
             list->local_bounds = bvh_node_box(&tree.nodes[0]);

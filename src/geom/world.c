@@ -136,7 +136,7 @@ static int build_world(scene *s, scene_geometry *g, const world_options *options
     }
     if (sort_objects(s, g, boxes, options, diag, err) == 0) {
         prepared = platform_seconds();
-        status = bvh_build(&g->hierarchy, boxes, g->bounded_count, &world_bvh_options);
+        status = bvh_build_in_place(&g->hierarchy, boxes, g->bounded_count, &world_bvh_options);
         if (status != 0)
             rl_error_set(err, srcloc_file(s->file), "out of memory building the hierarchy of %d objects",
                          g->bounded_count);

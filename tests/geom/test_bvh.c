@@ -297,6 +297,52 @@ START_TEST(test_empty_tree)
 }
 END_TEST
 
+/* ---- building in place ----------------------------------------------------- */
+
+/* The in-place build makes the same tree as the copying one, and leaves the
+ * boxes in leaf order. */
+static void check_in_place(const bbox *boxes, int count, const char *name)
+{
+    bbox *sorted = malloc((size_t)count * sizeof *sorted);
+    bvh copied, in_place;
+    int i;
+    memcpy(sorted, boxes, (size_t)count * sizeof *sorted);
+    ck_assert_int_eq(bvh_build(&copied, boxes, count, &test_options), 0);
+    ck_assert_int_eq(bvh_build_in_place(&in_place, sorted, count, &test_options), 0);
+    ck_assert_msg(copied.node_count == in_place.node_count && copied.depth == in_place.depth,
+                  "'%s': %d nodes, depth %d against %d, %d", name, copied.node_count, copied.depth,
+                  in_place.node_count, in_place.depth);
+    ck_assert_msg(memcmp(copied.nodes, in_place.nodes, (size_t)copied.node_count * sizeof *copied.nodes) == 0,
+                  "'%s': the nodes differ", name);
+    ck_assert_msg(memcmp(copied.order, in_place.order, (size_t)count * sizeof *copied.order) == 0,
+                  "'%s': the leaf order differs", name);
+    for (i = 0; i < count; i++)
+        ck_assert_msg(memcmp(&sorted[i], &boxes[in_place.order[i]], sizeof(bbox)) == 0,
+                      "'%s': box %d is not the box of item %d", name, i, in_place.order[i]);
+    bvh_free(&copied);
+    bvh_free(&in_place);
+    free(sorted);
+}
+
+START_TEST(test_in_place_build_is_the_same_tree)
+{
+    draw d = {31, 0};
+    bbox *boxes = random_boxes(3000, &d);
+    bbox *awkward = malloc(1000 * sizeof *awkward);
+    int k, i;
+    check_in_place(boxes, 3000, "random boxes");
+    check_in_place(boxes, 7, "seven random boxes");
+    for (k = 0; k < (int)(sizeof awkward_cases / sizeof awkward_cases[0]); k++) {
+        int count = awkward_cases[k].count < 1000 ? awkward_cases[k].count : 1000;
+        for (i = 0; i < count; i++)
+            awkward[i] = awkward_box(awkward_cases[k].kind, i);
+        check_in_place(awkward, count, awkward_cases[k].name);
+    }
+    free(awkward);
+    free(boxes);
+}
+END_TEST
+
 /* ---- the slab test ------------------------------------------------------- */
 
 typedef struct slab_case {
@@ -372,6 +418,7 @@ Suite *suite_bvh(void)
     tcase_add_loop_test(tc, test_awkward_inputs_stay_shallow_and_correct, 0,
                         (int)(sizeof awkward_cases / sizeof awkward_cases[0]));
     tcase_add_test(tc, test_empty_tree);
+    tcase_add_test(tc, test_in_place_build_is_the_same_tree);
     tcase_add_loop_test(tc, test_slab_cases, 0, (int)(sizeof slab_cases / sizeof slab_cases[0]));
     tcase_add_test(tc, test_flat_box);
     suite_add_tcase(s, tc);
