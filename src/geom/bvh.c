@@ -2,6 +2,7 @@
  * 2007) and near-child-first traversal with a robust slab test (Ize 2013). */
 #include "geom/bvh.h"
 
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdint.h>
@@ -445,4 +446,126 @@ int bvh_ray_hits_bbox(const bvh_ray *br, bbox box, double tmin, double tmax, dou
     bvh_node n;
     bvh_node_set_box(&n, box);
     return bvh_ray_hits_bounds(br, (const double(*)[3])n.bounds, tmin, tmax, entry);
+}
+
+/* ---- the traversal layout ---- */
+
+/* The nearest float at or below x (at or above for float_at_or_above), so
+ * that float bounds contain the double ones; beyond float's range the
+ * bound becomes infinite. */
+static float float_at_or_below(double x)
+{
+    float f;
+    if (x < -FLT_MAX)
+        return -INFINITY;
+    if (x > FLT_MAX)
+        return FLT_MAX;
+    f = (float)x;
+    return (double)f > x ? nextafterf(f, -INFINITY) : f;
+}
+
+static float float_at_or_above(double x)
+{
+    float f;
+    if (x > FLT_MAX)
+        return INFINITY;
+    if (x < -FLT_MAX)
+        return -FLT_MAX;
+    f = (float)x;
+    return (double)f < x ? nextafterf(f, INFINITY) : f;
+}
+
+/* pair_of[i]: the pair node of inner node i, numbered in depth-first order. */
+static int *number_pairs(const bvh *tree, int *pair_count)
+{
+    int *pair_of = rl_malloc_array((size_t)tree->node_count, sizeof *pair_of);
+    int i, count = 0;
+    if (!pair_of)
+        return NULL;
+    for (i = 0; i < tree->node_count; i++)
+        pair_of[i] = tree->nodes[i].count == 0 ? count++ : -1;
+    *pair_count = count;
+    return pair_of;
+}
+
+static bvh_child child_of(const bvh *tree, const int *pair_of, int node)
+{
+    bvh_child c;
+    const bvh_node *n = &tree->nodes[node];
+    c.first = (uint32_t)(n->count == 0 ? pair_of[node] : n->first);
+    c.count = (uint32_t)n->count;
+    return c;
+}
+
+/* Writes child c of pair node `pair`: its box and what it is. */
+typedef void (*pair_writer)(void *pairs, int pair, int c, const bvh_node *child, bvh_child what);
+
+static void write_double_pair(void *pairs, int pair, int c, const bvh_node *child, bvh_child what)
+{
+    bvh_pair_node *p = &((bvh_pair_node *)pairs)[pair];
+    int side, axis;
+    for (side = 0; side < 2; side++)
+        for (axis = 0; axis < 3; axis++)
+            p->bounds[side][axis][c] = child->bounds[side][axis];
+    p->child[c] = what;
+}
+
+static void write_float_pair(void *pairs, int pair, int c, const bvh_node *child, bvh_child what)
+{
+    bvh_float_pair_node *p = &((bvh_float_pair_node *)pairs)[pair];
+    int axis;
+    for (axis = 0; axis < 3; axis++) {
+        p->bounds[0][axis][c] = float_at_or_below(child->bounds[0][axis]);
+        p->bounds[1][axis][c] = float_at_or_above(child->bounds[1][axis]);
+    }
+    p->child[c] = what;
+}
+
+/* The pair nodes in a new array of node_size-byte nodes (NULL and 0 when
+ * the root is a leaf); -1 when out of memory. */
+static int make_pairs(const bvh *tree, size_t node_size, pair_writer write, void **pairs, bvh_root *root)
+{
+    int pair_count, i, c, *pair_of;
+    *pairs = NULL;
+    memset(root, 0, sizeof *root);
+    if (tree->node_count == 0)
+        return 0;
+    pair_of = number_pairs(tree, &pair_count);
+    if (!pair_of || (pair_count > 0 && !(*pairs = rl_malloc_array((size_t)pair_count, node_size)))) {
+        free(pair_of);
+        return -1;
+    }
+    memcpy(root->bounds, tree->nodes[0].bounds, sizeof root->bounds);
+    root->child = child_of(tree, pair_of, 0);
+    for (i = 0; i < tree->node_count; i++) {
+        int children[2];
+        if (pair_of[i] < 0)
+            continue;
+        children[0] = i + 1;
+        children[1] = tree->nodes[i].first;
+        for (c = 0; c < 2; c++)
+            write(*pairs, pair_of[i], c, &tree->nodes[children[c]], child_of(tree, pair_of, children[c]));
+    }
+    free(pair_of);
+    return 0;
+}
+
+int bvh_make_pairs(const bvh *tree, bvh_pair_node **pairs, bvh_root *root)
+{
+    void *made;
+    int status = make_pairs(tree, sizeof **pairs, write_double_pair, &made, root);
+    *pairs = made;
+    return status;
+}
+
+int bvh_make_float_pairs(const bvh *tree, bvh_float_pair_node **pairs, bvh_root *root)
+{
+    void *made;
+    int axis, status = make_pairs(tree, sizeof **pairs, write_float_pair, &made, root);
+    *pairs = made;
+    for (axis = 0; axis < 3 && tree->node_count > 0; axis++) {
+        root->bounds[0][axis] = float_at_or_below(tree->nodes[0].bounds[0][axis]);
+        root->bounds[1][axis] = float_at_or_above(tree->nodes[0].bounds[1][axis]);
+    }
+    return status;
 }

@@ -8,6 +8,8 @@
 #define RAYLAB_GEOM_BVH_H
 
 #include <float.h>
+#include <stddef.h>
+#include <stdint.h>
 
 #include "geom/shape.h"
 
@@ -120,6 +122,102 @@ static inline int bvh_ray_hits_box(const bvh_ray *br, const double lo[3], const 
 }
 
 int bvh_ray_hits_bbox(const bvh_ray *br, bbox box, double tmin, double tmax, double *entry);
+
+/* ---- the traversal layout ----
+ * The tree flattened for traversal: an inner node holds the boxes of its two
+ * children side by side, so that one visit reads both (the layout of
+ * Embree's wide nodes, with two children), and a child is either another
+ * pair node or a leaf's range of items, which needs no node of its own.
+ * The world keeps double boxes; a mesh keeps float boxes rounded outward,
+ * 64 bytes a node. */
+typedef struct bvh_child {
+    uint32_t first; /* inner (count 0): a pair node; leaf: its first item */
+    uint32_t count; /* leaf: its items (> 0); inner: 0 */
+} bvh_child;
+
+typedef struct bvh_pair_node {
+    double bounds[2][3][2]; /* [low, high][axis][child] */
+    bvh_child child[2];
+} bvh_pair_node;
+
+typedef struct bvh_float_pair_node {
+    float bounds[2][3][2]; /* [low, high][axis][child], rounded outward */
+    bvh_child child[2];
+} bvh_float_pair_node;
+
+/* The root of a flattened tree: its box and what it is. */
+typedef struct bvh_root {
+    double bounds[2][3]; /* for a float tree: the float box, rounded outward */
+    bvh_child child;
+} bvh_root;
+
+/* The pair nodes of a tree from bvh_build: (node_count - 1) / 2 of them in
+ * depth-first order (*pairs is NULL when the root is a leaf). Returns 0, or
+ * -1 when out of memory. */
+int bvh_make_pairs(const bvh *tree, bvh_pair_node **pairs, bvh_root *root);
+int bvh_make_float_pairs(const bvh *tree, bvh_float_pair_node **pairs, bvh_root *root);
+
+/* A ray for pair-node tests: per axis, the index into a node's flattened
+ * bounds of the near plane and of the far plane of its first child (the
+ * second child's are the next ones). The ray's sign data are chosen once,
+ * so the tests of a traversal read them from registers. */
+typedef struct bvh_pair_ray {
+    double origin[3], inverse[3];
+    ptrdiff_t near_plane[3], far_plane[3]; /* pointer-sized: an address offset */
+} bvh_pair_ray;
+
+static inline void bvh_pair_ray_init(bvh_pair_ray *pr, const bvh_ray *br)
+{
+    int axis;
+    for (axis = 0; axis < 3; axis++) {
+        pr->origin[axis] = br->origin[axis];
+        pr->inverse[axis] = br->inverse[axis];
+        pr->near_plane[axis] = br->negative[axis] * 6 + axis * 2;
+        pr->far_plane[axis] = (1 - br->negative[axis]) * 6 + axis * 2;
+    }
+}
+
+/* bvh_ray_hits_bounds for child c of a pair node (bounds: its flattened
+ * bounds), with the same roundings, so the same answer and entry. */
+static inline int bvh_pair_hits_child(const bvh_pair_ray *pr, const double *bounds, int c, double tmin, double tmax,
+                                      double *entry)
+{
+    double near = tmin, far = tmax, t0, t1;
+    int axis;
+    for (axis = 0; axis < 3; axis++) {
+        t0 = (bounds[pr->near_plane[axis] + c] - pr->origin[axis]) * pr->inverse[axis];
+        t1 = (bounds[pr->far_plane[axis] + c] - pr->origin[axis]) * pr->inverse[axis];
+        near = t0 > near ? t0 : near;
+        far = t1 < far ? t1 : far;
+    }
+    far *= BVH_WIDEN_UP;
+    *entry = near;
+    return near <= far;
+}
+
+/* The same for float bounds: each plane is converted exactly to double. */
+static inline int bvh_pair_hits_float_child(const bvh_pair_ray *pr, const float *bounds, int c, double tmin,
+                                            double tmax, double *entry)
+{
+    double near = tmin, far = tmax, t0, t1;
+    int axis;
+    for (axis = 0; axis < 3; axis++) {
+        t0 = ((double)bounds[pr->near_plane[axis] + c] - pr->origin[axis]) * pr->inverse[axis];
+        t1 = ((double)bounds[pr->far_plane[axis] + c] - pr->origin[axis]) * pr->inverse[axis];
+        near = t0 > near ? t0 : near;
+        far = t1 < far ? t1 : far;
+    }
+    far *= BVH_WIDEN_UP;
+    *entry = near;
+    return near <= far;
+}
+
+/* A child waiting on a traversal stack, with where the ray enters it. */
+typedef struct bvh_pending_child {
+    bvh_child child;
+    double entry;
+} bvh_pending_child;
+
 
 /* Called for each item of a leaf the ray reaches: tests it against the
  * interval (tmin, *tmax) and, on a hit, lowers *tmax to the hit's

@@ -192,6 +192,16 @@ int object_intersect(const object *o, const ray *r, double tmin, double tmax, hi
     return 1;
 }
 
+int object_occludes(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
+{
+    if (!o->ops->any_hit)
+        return object_intersect(o, r, tmin, tmax, out, ctx);
+    if (o->bounding && !bounding_volume_hit(o->bounding, r, tmin, tmax))
+        return 0;
+    ctx->tests[o->ops->kind]++;
+    return o->ops->any_hit(o, r, tmin, tmax, out, ctx);
+}
+
 int object_crossings(const object *o, const ray *r, crossing_list *out, geom_ctx *ctx)
 {
     int i;
@@ -347,31 +357,6 @@ bbox bbox_transform(const xform *xf, bbox local)
         world = bbox_add_point(world, affine_point(&xf->to_world, corner));
     }
     return bbox_round_outward(world);
-}
-
-void quadratic_roots(double a, double b, double c, double discriminant, double *t0, double *t1)
-{
-    double q = -(b + copysign(sqrt(discriminant), b));
-    double r0, r1;
-    if (q == 0.0) {
-        /* b == 0 and a double root: both are -b / a, which is 0. */
-        *t0 = *t1 = -b / a;
-        return;
-    }
-    r0 = q / a;
-    r1 = c / q;
-    *t0 = fmin(r0, r1);
-    *t1 = fmax(r0, r1);
-}
-
-hit hit_make(const object *o, double t, int part)
-{
-    hit h;
-    memset(&h, 0, sizeof h);
-    h.t = t;
-    h.object = o;
-    h.part = part;
-    return h;
 }
 
 int chord_nearest_hit(const chord *c, const object *o, double tmin, double tmax, hit *out)

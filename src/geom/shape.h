@@ -102,6 +102,10 @@ struct shape_ops {
      * -1 on failure with err filled. */
     int (*prepare)(object *o, rl_diagnostics *diag, rl_error *err);
     void (*destroy)(object *o);
+    /* Optional: some hit with tmin < t < tmax, not necessarily the nearest
+     * (shadow rays past an opaque shape: a mesh stops at the first
+     * triangle). Returns 1 exactly when intersect would. NULL: intersect. */
+    int (*any_hit)(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx);
 };
 
 /* Base defaults: identity transform, no texture, shadows on, not inverted. */
@@ -148,6 +152,9 @@ static inline vec3 point_to_local(const object *o, vec3 p)
 /* The wrappers the tracer and CSG call: they honour the user's bounding
  * volume (4.8), inversion (4.3.2) and count the test. */
 int object_intersect(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx);
+/* object_intersect's answer (is there a hit?) by ops->any_hit where there
+ * is one: the hit found need not be the nearest. */
+int object_occludes(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx);
 int object_crossings(const object *o, const ray *r, crossing_list *out, geom_ctx *ctx);
 int object_inside(const object *o, vec3 point);
 bbox object_bounds(const object *o);
@@ -184,7 +191,22 @@ bbox bbox_round_outward(bbox b);
  * q / a and c / q (Press et al., Numerical Recipes, 5.6; Haines, Guenther and
  * Akenine-Moller, "Precision Improvements for Ray/Sphere Intersection", Ray
  * Tracing Gems ch. 7, 2019). */
-void quadratic_roots(double a, double b, double c, double discriminant, double *t0, double *t1);
+static inline void quadratic_roots(double a, double b, double c, double discriminant, double *t0, double *t1)
+{
+    double q = -(b + copysign(sqrt(discriminant), b));
+    double r0, r1;
+    if (q == 0.0) {
+        /* b == 0 and a double root: both are -b / a, which is 0. */
+        *t0 = *t1 = -b / a;
+        return;
+    }
+    r0 = q / a;
+    r1 = c / q;
+    /* fmin and fmax by comparisons (libm's are calls), a NaN giving way to
+     * the other root as there; r0 is never 0, so no -0/+0 tie arises. */
+    *t0 = r1 < r0 || r0 != r0 ? r1 : r0;
+    *t1 = r1 > r0 || r0 != r0 ? r1 : r0;
+}
 
 /* The part of a line inside a convex closed shape: from t_in, where it
  * enters through part_in, to t_out >= t_in, where it leaves through
@@ -201,6 +223,15 @@ int chord_nearest_hit(const chord *c, const object *o, double tmin, double tmax,
  * point at t = -infinity is outside). Returns 0 or -1 (out of memory). */
 int chord_crossings(const chord *c, const object *o, crossing_list *out);
 /* An empty hit on o with the given t and part. */
-hit hit_make(const object *o, double t, int part);
+static inline hit hit_make(const object *o, double t, int part)
+{
+    hit h;
+    h.t = t;
+    h.object = o;
+    h.part = part;
+    h.u = h.v = 0.0;
+    h.flipped = 0;
+    return h;
+}
 
 #endif

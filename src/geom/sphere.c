@@ -6,31 +6,6 @@
 #include <math.h>
 #include <stdlib.h>
 
-int sphere_line_chord(vec3 oc, vec3 direction, double radius, double *t0, double *t1)
-{
-    double a = vec3_dot(direction, direction);
-    double b = vec3_dot(oc, direction); /* half the linear coefficient */
-    double c = vec3_dot(oc, oc) - radius * radius;
-    double distance, discriminant, squared;
-    vec3 nearest;
-    if (!(a > 0.0))
-        return 0;
-    /* b^2 - a c = a (r^2 - |oc - (b / a) d|^2): the distance from the centre
-     * to the line is computed directly instead of as the difference of two
-     * large numbers (Haines et al., Ray Tracing Gems ch. 7, eq. 7.5). Most
-     * lines miss: compare squares before taking the root. */
-    nearest = vec3_add_scaled(oc, direction, -b / a);
-    squared = vec3_dot(nearest, nearest);
-    if (squared > radius * radius * (1.0 + 4.0 * DBL_EPSILON))
-        return 0;
-    distance = sqrt(squared);
-    discriminant = a * ((radius - distance) * (radius + distance));
-    if (!(discriminant >= 0.0))
-        return 0;
-    quadratic_roots(a, b, c, discriminant, t0, t1);
-    return 1;
-}
-
 static int sphere_chord(const object *o, const ray *r, chord *out)
 {
     const sphere_shape *s = (const sphere_shape *)o;
@@ -45,17 +20,12 @@ static int sphere_intersect(const object *o, const ray *r, double tmin, double t
 {
     const sphere_shape *s = (const sphere_shape *)o;
     ray local = ray_to_local(o, r);
-    vec3 oc = vec3_sub(local.origin, s->centre);
-    chord c;
+    double t;
     (void)ctx;
-    /* A ray that starts outside and moves away has both roots behind it:
-     * no division, no root (the common case in a field of objects). */
-    if (tmin >= 0.0 && vec3_dot(oc, local.direction) > 0.0 && vec3_dot(oc, oc) > s->radius * s->radius)
+    if (!sphere_ray_nearest(vec3_sub(local.origin, s->centre), local.direction, s->radius, tmin, tmax, &t))
         return 0;
-    if (!sphere_line_chord(oc, local.direction, s->radius, &c.t_in, &c.t_out))
-        return 0;
-    c.part_in = c.part_out = 0;
-    return chord_nearest_hit(&c, o, tmin, tmax, out);
+    *out = hit_make(o, t, 0);
+    return 1;
 }
 
 static int sphere_crossings(const object *o, const ray *r, crossing_list *out, geom_ctx *ctx)

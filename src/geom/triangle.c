@@ -188,7 +188,8 @@ const shape_ops triangle_ops = {
     NULL, /* no inside */
     triangle_bounds,
     NULL, /* no children */
-    triangle_prepare, triangle_destroy};
+    triangle_prepare, triangle_destroy,
+    NULL /* any hit: the intersection itself */};
 
 object *triangle_new(vec3 a, vec3 b, vec3 c)
 {

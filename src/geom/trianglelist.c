@@ -28,15 +28,6 @@ typedef struct mesh_triangle {
     uint32_t vertex[3];
 } mesh_triangle;
 
-/* 32 bytes: float bounds rounded outward (culling stays conservative while
- * the triangle test itself is double), then either a leaf's range of
- * triangles or an inner node's second child (the first is the next node). */
-typedef struct mesh_node {
-    float lo[3], hi[3];
-    uint32_t first; /* leaf: first triangle; inner: second child */
-    uint32_t count; /* leaf: triangles (> 0); inner: 0 */
-} mesh_node;
-
 struct trianglelist_shape {
     object base;
     added_triangle *added; /* freed by prepare */
@@ -47,8 +38,12 @@ struct trianglelist_shape {
     long vertex_count;
     mesh_triangle *triangles;
     long triangle_count;
-    mesh_node *nodes;
-    long node_count;
+    /* The hierarchy: pair nodes of float boxes rounded outward (culling
+     * stays conservative while the triangle test itself is double), 64
+     * bytes each, both children's boxes in one cache line. */
+    bvh_float_pair_node *pairs;
+    long pair_count, node_count; /* node_count: of the binary tree */
+    bvh_root root;
     bbox local_bounds;
 };
 
@@ -186,43 +181,6 @@ static int share_vertices(trianglelist_shape *list, long kept, rl_error *err)
 
 /* ---- hierarchy --------------------------------------------------------- */
 
-/* The nearest float at or below x (at or above for float_at_or_above), so
- * that float bounds contain the double ones; beyond float's range the
- * bound becomes infinite. */
-static float float_at_or_below(double x)
-{
-    float f;
-    if (x < -FLT_MAX)
-        return -INFINITY;
-    if (x > FLT_MAX)
-        return FLT_MAX;
-    f = (float)x;
-    return (double)f > x ? nextafterf(f, -INFINITY) : f;
-}
-
-static float float_at_or_above(double x)
-{
-    float f;
-    if (x > FLT_MAX)
-        return INFINITY;
-    if (x < -FLT_MAX)
-        return -FLT_MAX;
-    f = (float)x;
-    return (double)f < x ? nextafterf(f, INFINITY) : f;
-}
-
-static void compact_node(mesh_node *out, const bvh_node *in)
-{
-    out->lo[0] = float_at_or_below(in->bounds[0][0]);
-    out->lo[1] = float_at_or_below(in->bounds[0][1]);
-    out->lo[2] = float_at_or_below(in->bounds[0][2]);
-    out->hi[0] = float_at_or_above(in->bounds[1][0]);
-    out->hi[1] = float_at_or_above(in->bounds[1][1]);
-    out->hi[2] = float_at_or_above(in->bounds[1][2]);
-    out->first = (uint32_t)in->first;
-    out->count = (uint32_t)in->count;
-}
-
 /* fmin and fmax by comparisons (libm's are calls): a NaN gives way to the
  * other operand, as there. */
 static double lower(double a, double b) { return b < a || a != a ? b : a; }
@@ -237,13 +195,12 @@ static bbox mesh_triangle_box(const trianglelist_shape *list, long i)
                                higher(higher(a.z, b.z), c.z)));
 }
 
-/* Reorders the triangles into leaf order and keeps the compact nodes. */
+/* Reorders the triangles into leaf order and keeps the pair nodes. */
 static int adopt_hierarchy(trianglelist_shape *list, const bvh *tree)
 {
     mesh_triangle *ordered = rl_malloc_array((size_t)list->triangle_count, sizeof *ordered);
     long i;
-    list->nodes = rl_malloc_array((size_t)tree->node_count, sizeof *list->nodes);
-    if (!ordered || !list->nodes) {
+    if (!ordered || bvh_make_float_pairs(tree, &list->pairs, &list->root) != 0) {
         free(ordered);
         return -1;
     }
@@ -251,9 +208,8 @@ static int adopt_hierarchy(trianglelist_shape *list, const bvh *tree)
         ordered[i] = list->triangles[tree->order[i]];
     free(list->triangles);
     list->triangles = ordered;
-    for (i = 0; i < tree->node_count; i++)
-        compact_node(&list->nodes[i], &tree->nodes[i]);
     list->node_count = tree->node_count;
+    list->pair_count = (tree->node_count - 1) / 2;
     return 0;
 }
 
@@ -321,28 +277,35 @@ static int trianglelist_prepare(object *o, rl_diagnostics *diag, rl_error *err)
 
 typedef struct mesh_search {
     watertight_ray triangle_ray;
-    bvh_ray box_ray;
+    bvh_pair_ray box_ray;
     double tmin, nearest;
     long triangle;
     double u, v;
 } mesh_search;
 
-static int ray_hits_node(const mesh_search *s, const mesh_node *n, double *entry)
+/* Does the ray meet the root's box? (Both searches: false ends them.) */
+static int mesh_search_init(mesh_search *s, const trianglelist_shape *list, const object *o, const ray *r,
+                            double tmin, double tmax, double *entry)
 {
-    double lo[3], hi[3];
-    lo[0] = n->lo[0];
-    lo[1] = n->lo[1];
-    lo[2] = n->lo[2];
-    hi[0] = n->hi[0];
-    hi[1] = n->hi[1];
-    hi[2] = n->hi[2];
-    return bvh_ray_hits_box(&s->box_ray, lo, hi, s->tmin, s->nearest, entry);
+    ray local = ray_to_local(o, r);
+    bvh_ray box_ray;
+    if (list->node_count == 0 || watertight_ray_init(&s->triangle_ray, &local) != 0)
+        return 0;
+    bvh_ray_init(&box_ray, &local);
+    s->tmin = tmin;
+    s->nearest = tmax;
+    s->triangle = -1;
+    if (!bvh_ray_hits_bounds(&box_ray, (const double(*)[3])list->root.bounds, tmin, tmax, entry))
+        return 0;
+    bvh_pair_ray_init(&s->box_ray, &box_ray);
+    return 1;
 }
 
-static void search_leaf(const trianglelist_shape *list, const mesh_node *n, mesh_search *s)
+static int search_leaf(const trianglelist_shape *list, bvh_child leaf, mesh_search *s)
 {
     uint32_t i;
-    for (i = n->first; i < n->first + n->count; i++) {
+    int found = 0;
+    for (i = leaf.first; i < leaf.first + leaf.count; i++) {
         double t, u, v;
         if (watertight_ray_hit(&s->triangle_ray, mesh_corner(list, i, 0), mesh_corner(list, i, 1),
                                mesh_corner(list, i, 2), s->tmin, s->nearest, &t, &u, &v)) {
@@ -350,80 +313,121 @@ static void search_leaf(const trianglelist_shape *list, const mesh_node *n, mesh
             s->triangle = (long)i;
             s->u = u;
             s->v = v;
+            found = 1;
         }
+    }
+    return found;
+}
+
+/* Near child first (by entry distance), skipping any subtree that starts
+ * beyond the nearest hit found so far. Of triangles hit at the same
+ * distance the first one met wins, so this order is kept exactly. */
+static void search_hierarchy(const trianglelist_shape *list, mesh_search *s, double entry)
+{
+    bvh_pending_child stack[BVH_STACK_SIZE];
+    bvh_child at = list->root.child;
+    int top = 0;
+    for (;;) {
+        if (entry <= s->nearest) {
+            if (at.count > 0) {
+                search_leaf(list, at, s);
+            } else {
+                const bvh_float_pair_node *n = &list->pairs[at.first];
+                double entry0, entry1;
+                int hit0 = bvh_pair_hits_float_child(&s->box_ray, &n->bounds[0][0][0], 0, s->tmin, s->nearest, &entry0);
+                int hit1 = bvh_pair_hits_float_child(&s->box_ray, &n->bounds[0][0][0], 1, s->tmin, s->nearest, &entry1);
+                if (hit0 && hit1) {
+                    int near = entry1 < entry0 ? 1 : 0;
+                    stack[top].child = n->child[1 - near];
+                    stack[top++].entry = near ? entry0 : entry1;
+                    at = n->child[near];
+                    entry = near ? entry1 : entry0;
+                    continue;
+                }
+                if (hit0 || hit1) {
+                    at = n->child[hit0 ? 0 : 1];
+                    entry = hit0 ? entry0 : entry1;
+                    continue;
+                }
+            }
+        }
+        if (top == 0)
+            return;
+        at = stack[--top].child;
+        entry = stack[top].entry;
     }
 }
 
-typedef struct pending_mesh_node {
-    uint32_t node;
-    double entry;
-} pending_mesh_node;
-
-/* Near child first (by entry distance), skipping any subtree that starts
- * beyond the nearest hit found so far. */
-static void search_hierarchy(const trianglelist_shape *list, mesh_search *s)
+/* Stops at the first triangle hit, in no particular order (children are
+ * passed over as the nearest search passes them over before its first hit). */
+static void search_any(const trianglelist_shape *list, mesh_search *s)
 {
-    pending_mesh_node stack[BVH_STACK_SIZE];
+    bvh_child stack[BVH_STACK_SIZE];
+    bvh_child at = list->root.child;
     int top = 0;
-    double entry;
-    if (!ray_hits_node(s, &list->nodes[0], &entry))
-        return;
-    stack[top].node = 0;
-    stack[top++].entry = entry;
-    while (top > 0) {
-        pending_mesh_node pending = stack[--top];
-        const mesh_node *n = &list->nodes[pending.node];
-        uint32_t left = pending.node + 1, right = n->first;
-        double left_entry, right_entry;
-        int hit_left, hit_right;
-        if (pending.entry > s->nearest)
-            continue;
-        if (n->count > 0) {
-            search_leaf(list, n, s);
-            continue;
-        }
-        hit_left = ray_hits_node(s, &list->nodes[left], &left_entry);
-        hit_right = ray_hits_node(s, &list->nodes[right], &right_entry);
-        if (hit_left && hit_right && right_entry < left_entry) {
-            stack[top].node = left;
-            stack[top++].entry = left_entry;
-            stack[top].node = right;
-            stack[top++].entry = right_entry;
+    for (;;) {
+        if (at.count > 0) {
+            if (search_leaf(list, at, s))
+                return;
         } else {
-            if (hit_right) {
-                stack[top].node = right;
-                stack[top++].entry = right_entry;
+            const bvh_float_pair_node *n = &list->pairs[at.first];
+            double entry0, entry1;
+            int hit0 = bvh_pair_hits_float_child(&s->box_ray, &n->bounds[0][0][0], 0, s->tmin, s->nearest, &entry0) &&
+                       entry0 <= s->nearest;
+            int hit1 = bvh_pair_hits_float_child(&s->box_ray, &n->bounds[0][0][0], 1, s->tmin, s->nearest, &entry1) &&
+                       entry1 <= s->nearest;
+            if (hit0) {
+                if (hit1)
+                    stack[top++] = n->child[1];
+                at = n->child[0];
+                continue;
             }
-            if (hit_left) {
-                stack[top].node = left;
-                stack[top++].entry = left_entry;
+            if (hit1) {
+                at = n->child[1];
+                continue;
             }
         }
+        if (top == 0)
+            return;
+        at = stack[--top];
     }
+}
+
+static int mesh_hit(const object *o, const mesh_search *s, hit *out)
+{
+    if (s->triangle < 0)
+        return 0;
+    out->t = s->nearest;
+    out->object = o;
+    out->part = (int)s->triangle;
+    out->u = s->u;
+    out->v = s->v;
+    out->flipped = 0;
+    return 1;
 }
 
 static int trianglelist_intersect(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
 {
     const trianglelist_shape *list = as_const_list(o);
-    ray local = ray_to_local(o, r);
     mesh_search s;
+    double entry;
     (void)ctx;
-    if (list->node_count == 0 || watertight_ray_init(&s.triangle_ray, &local) != 0)
+    if (!mesh_search_init(&s, list, o, r, tmin, tmax, &entry))
         return 0;
-    bvh_ray_init(&s.box_ray, &local);
-    s.tmin = tmin;
-    s.nearest = tmax;
-    s.triangle = -1;
-    search_hierarchy(list, &s);
-    if (s.triangle < 0)
+    search_hierarchy(list, &s, entry);
+    return mesh_hit(o, &s, out);
+}
+
+static int trianglelist_any_hit(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
+{
+    const trianglelist_shape *list = as_const_list(o);
+    mesh_search s;
+    double entry;
+    (void)ctx;
+    if (!mesh_search_init(&s, list, o, r, tmin, tmax, &entry) || entry > tmax)
         return 0;
-    out->t = s.nearest;
-    out->object = o;
-    out->part = (int)s.triangle;
-    out->u = s.u;
-    out->v = s.v;
-    out->flipped = 0;
-    return 1;
+    search_any(list, &s);
+    return mesh_hit(o, &s, out);
 }
 
 static vec3 trianglelist_surface_point(const object *o, const hit *h, const ray *r)
@@ -465,7 +469,7 @@ static void trianglelist_destroy(object *o)
     free(list->added);
     free(list->vertices);
     free(list->triangles);
-    free(list->nodes);
+    free(list->pairs);
     free(list);
 }
 
@@ -476,7 +480,7 @@ const shape_ops trianglelist_ops = {
     NULL, /* no inside */
     trianglelist_bounds,
     NULL, /* no children */
-    trianglelist_prepare, trianglelist_destroy};
+    trianglelist_prepare, trianglelist_destroy, trianglelist_any_hit};
 
 object *trianglelist_new(void)
 {
@@ -531,5 +535,5 @@ size_t trianglelist_memory(const object *o)
     const trianglelist_shape *list = as_const_list(o);
     return sizeof *list + (size_t)list->added_capacity * sizeof *list->added +
            (size_t)list->vertex_count * sizeof *list->vertices +
-           (size_t)list->triangle_count * sizeof *list->triangles + (size_t)list->node_count * sizeof *list->nodes;
+           (size_t)list->triangle_count * sizeof *list->triangles + (size_t)list->pair_count * sizeof *list->pairs;
 }

@@ -10,21 +10,45 @@
 #include "platform/platform.h"
 
 #include "geom/bvh.h"
+#include "geom/csg.h"
+#include "geom/sphere.h"
 #include "util/fp.h"
 #include "util/grow.h"
 
-/* An object with its place in the file, which breaks ties. */
+/* How an object stands in a shadow ray's way (4.9.1, 4.4.9), decided once
+ * at prepare. */
+typedef enum shadow_kind {
+    SHADOW_NONE,   /* no surface of it casts a shadow (noshadow): never tested */
+    SHADOW_BLOCKS, /* every surface casts an opaque shadow: any hit makes black */
+    SHADOW_MIXED,  /* opaque and noshadow surfaces (a Csg): surface by surface */
+    SHADOW_FILTERS /* a shadow-casting surface has a filter: its colour multiplies */
+} shadow_kind;
+
+/* An object with its place in the file, which breaks ties, and what the
+ * traversal needs of it. A plain sphere (untransformed, not inverted, no
+ * bounding volume of the user's) is tested from the entry's own copy of its
+ * centre and radius, with the very arithmetic of sphere.c. */
 typedef struct world_entry {
     const object *object;
     int rank;
+    unsigned char shadow; /* a shadow_kind */
+    unsigned char sphere; /* a plain sphere */
+    vec3 centre;
+    double radius;
 } world_entry;
 
 struct scene_geometry {
-    world_entry *bounded; /* item i of the hierarchy */
+    world_entry *bounded; /* in the hierarchy's leaf order */
     int bounded_count;
     world_entry *unbounded; /* tested one by one */
     int unbounded_count;
-    bvh hierarchy;
+    bvh_pair_node *pairs;
+    bvh_root root;
+    /* Two or more objects let filtered light through: shadow rays then meet
+     * the objects in the order of the nearest-hit traversal, so that the
+     * filters multiply in the same order (the same roundings) as always.
+     * Otherwise the product is a single object's, and any order will do. */
+    int ordered_shadows;
     world_stats stats;
 };
 
@@ -68,8 +92,53 @@ void scene_geometry_free(scene_geometry *g)
         return;
     free(g->bounded);
     free(g->unbounded);
-    bvh_free(&g->hierarchy);
+    free(g->pairs);
     free(g);
+}
+
+static shadow_kind combine_shadow_kinds(shadow_kind a, shadow_kind b)
+{
+    if (a == SHADOW_FILTERS || b == SHADOW_FILTERS)
+        return SHADOW_FILTERS;
+    return a == b ? a : SHADOW_MIXED;
+}
+
+/* A Csg's children may differ (4.9.1: noshadow on a child); its own
+ * casts_shadow only passed its setting on to them. */
+static shadow_kind shadow_kind_of(const object *o)
+{
+    if (o->ops == &csg_ops) {
+        const csg_shape *c = (const csg_shape *)o;
+        shadow_kind kind;
+        int i;
+        if (c->child_count == 0)
+            return SHADOW_NONE;
+        kind = shadow_kind_of(c->children[0].shape);
+        for (i = 1; i < c->child_count; i++)
+            kind = combine_shadow_kinds(kind, shadow_kind_of(c->children[i].shape));
+        return kind;
+    }
+    if (!o->casts_shadow)
+        return SHADOW_NONE;
+    if (o->texture && rgb_is_black(o->texture->filter))
+        return SHADOW_BLOCKS;
+    return SHADOW_FILTERS;
+}
+
+static world_entry make_entry(const object *o, int rank)
+{
+    world_entry e;
+    memset(&e, 0, sizeof e);
+    e.object = o;
+    e.rank = rank;
+    e.shadow = (unsigned char)shadow_kind_of(o);
+    if (o->ops == &sphere_ops && o->xf.is_identity && !o->inverted && !o->bounding) {
+        const sphere_shape *sphere = (const sphere_shape *)o;
+        e.sphere = 1;
+        e.centre = sphere->centre;
+        e.radius = sphere->radius;
+    }
+    return e;
 }
 
 static scene_geometry *geometry_new(int object_count)
@@ -115,14 +184,40 @@ static int sort_objects(scene *s, scene_geometry *g, bbox *boxes, const world_op
         box = world_box(o);
         if (options->use_hierarchy && belongs_in_hierarchy(box)) {
             boxes[g->bounded_count] = box;
-            g->bounded[g->bounded_count].object = o;
-            g->bounded[g->bounded_count++].rank = i;
+            g->bounded[g->bounded_count++] = make_entry(o, i);
         } else {
-            g->unbounded[g->unbounded_count].object = o;
-            g->unbounded[g->unbounded_count++].rank = i;
+            g->unbounded[g->unbounded_count++] = make_entry(o, i);
         }
     }
     return 0;
+}
+
+/* The flattened hierarchy, with the bounded entries put in its leaf order. */
+static int adopt_hierarchy(scene_geometry *g, const bvh *tree)
+{
+    world_entry *ordered = rl_malloc_array((size_t)(g->bounded_count > 0 ? g->bounded_count : 1), sizeof *ordered);
+    int i;
+    if (!ordered || bvh_make_pairs(tree, &g->pairs, &g->root) != 0) {
+        free(ordered);
+        return -1;
+    }
+    for (i = 0; i < g->bounded_count; i++)
+        ordered[i] = g->bounded[tree->order[i]];
+    free(g->bounded);
+    g->bounded = ordered;
+    g->stats.nodes = tree->node_count;
+    g->stats.depth = tree->depth;
+    return 0;
+}
+
+static void count_filters(scene_geometry *g)
+{
+    int i, filtering = 0;
+    for (i = 0; i < g->bounded_count; i++)
+        filtering += g->bounded[i].shadow == SHADOW_FILTERS;
+    for (i = 0; i < g->unbounded_count; i++)
+        filtering += g->unbounded[i].shadow == SHADOW_FILTERS;
+    g->ordered_shadows = filtering >= 2;
 }
 
 static int build_world(scene *s, scene_geometry *g, const world_options *options, rl_diagnostics *diag, rl_error *err)
@@ -135,8 +230,14 @@ static int build_world(scene *s, scene_geometry *g, const world_options *options
         return -1;
     }
     if (sort_objects(s, g, boxes, options, diag, err) == 0) {
+        bvh tree;
         prepared = platform_seconds();
-        status = bvh_build_in_place(&g->hierarchy, boxes, g->bounded_count, &world_bvh_options);
+        status = bvh_build_in_place(&tree, boxes, g->bounded_count, &world_bvh_options);
+        if (status == 0) {
+            status = adopt_hierarchy(g, &tree);
+            bvh_free(&tree);
+        }
+        count_filters(g);
         if (status != 0)
             rl_error_set(err, srcloc_file(s->file), "out of memory building the hierarchy of %d objects",
                          g->bounded_count);
@@ -163,8 +264,6 @@ int scene_prepare_with_options(scene *s, const world_options *options, rl_diagno
     }
     g->stats.bounded_objects = g->bounded_count;
     g->stats.unbounded_objects = g->unbounded_count;
-    g->stats.nodes = g->hierarchy.node_count;
-    g->stats.depth = g->hierarchy.depth;
     s->geometry = g;
     return 0;
 }
@@ -176,38 +275,47 @@ int scene_prepare(scene *s, rl_diagnostics *diag, rl_error *err)
     return scene_prepare_with_options(s, &options, diag, err);
 }
 
+/* ---- the nearest hit ---- */
+
 /* The nearest hit so far, and whose. */
 typedef struct world_search {
     const ray *r;
     geom_ctx *ctx;
-    const world_entry *bounded; /* the hierarchy's items */
     hit best;
     int best_rank, found;
 } world_search;
+
+/* Does the entry's object meet the ray with tmin < t < tmax? A plain sphere
+ * is tested here (sphere_ray_nearest, as sphere.c tests it), anything else
+ * through object_intersect. */
+static int entry_intersect(const world_entry *e, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
+{
+    double t;
+    if (!e->sphere)
+        return object_intersect(e->object, r, tmin, tmax, out, ctx);
+    ctx->tests[SHAPE_SPHERE]++;
+    if (!sphere_ray_nearest(vec3_sub(r->origin, e->centre), r->direction, e->radius, tmin, tmax, &t))
+        return 0;
+    *out = hit_make(e->object, t, 0);
+    return 1;
+}
 
 /* Tests one object against (tmin, *tmax), where *tmax is the nearest hit
  * so far. A hit at exactly that distance is looked for too (the interval
  * is widened by one ulp), so that the earlier object in the file wins a
  * tie whatever order the hierarchy visits them in. */
-static int consider_entry(world_search *ws, const world_entry *e, double tmin, double *tmax)
+static void consider_entry(world_search *ws, const world_entry *e, double tmin, double *tmax)
 {
     double limit = ws->found ? fp_next_up(*tmax) : *tmax;
     hit h;
-    if (!object_intersect(e->object, ws->r, tmin, limit, &h, ws->ctx))
-        return 0;
+    if (!entry_intersect(e, ws->r, tmin, limit, &h, ws->ctx))
+        return;
     if (ws->found && (h.t > *tmax || (h.t == *tmax && e->rank > ws->best_rank)))
-        return 0;
+        return;
     ws->best = h;
     ws->best_rank = e->rank;
     ws->found = 1;
     *tmax = h.t;
-    return 1;
-}
-
-static int consider_bounded(void *user, int item, double tmin, double *tmax)
-{
-    world_search *ws = user;
-    return consider_entry(ws, &ws->bounded[item], tmin, tmax);
 }
 
 /* Before scene_prepare: every top-level object, in file order. */
@@ -216,9 +324,65 @@ static void search_unprepared(const scene *s, world_search *ws, double tmin, dou
     int i;
     for (i = 0; i < s->object_count; i++) {
         world_entry e;
+        memset(&e, 0, sizeof e);
         e.object = s->objects[i];
         e.rank = i;
         consider_entry(ws, &e, tmin, tmax);
+    }
+}
+
+/* Does the ray meet the root's box? */
+static int enters_root(const scene_geometry *g, const bvh_ray *br, double tmin, double tmax, double *entry)
+{
+    return g->bounded_count > 0 &&
+           bvh_ray_hits_bounds(br, (const double(*)[3])g->root.bounds, tmin, tmax, entry);
+}
+
+/* Near child first, skipping subtrees that start beyond the nearest hit so
+ * far: the order of bvh_traverse, on the pair nodes. */
+static void search_hierarchy(const scene_geometry *g, world_search *ws, double tmin, double *tmax)
+{
+    bvh_pending_child stack[BVH_STACK_SIZE];
+    bvh_ray br;
+    bvh_pair_ray pr;
+    bvh_child at;
+    double entry;
+    int top = 0;
+    bvh_ray_init(&br, ws->r);
+    if (!enters_root(g, &br, tmin, *tmax, &entry))
+        return;
+    bvh_pair_ray_init(&pr, &br);
+    at = g->root.child;
+    for (;;) {
+        if (entry <= *tmax) {
+            if (at.count > 0) {
+                const world_entry *e = &g->bounded[at.first], *end = e + at.count;
+                for (; e < end; e++)
+                    consider_entry(ws, e, tmin, tmax);
+            } else {
+                const bvh_pair_node *n = &g->pairs[at.first];
+                double entry0, entry1;
+                int hit0 = bvh_pair_hits_child(&pr, &n->bounds[0][0][0], 0, tmin, *tmax, &entry0);
+                int hit1 = bvh_pair_hits_child(&pr, &n->bounds[0][0][0], 1, tmin, *tmax, &entry1);
+                if (hit0 && hit1) {
+                    int near = entry0 <= entry1 ? 0 : 1;
+                    stack[top].child = n->child[1 - near];
+                    stack[top++].entry = near ? entry0 : entry1;
+                    at = n->child[near];
+                    entry = near ? entry1 : entry0;
+                    continue;
+                }
+                if (hit0 || hit1) {
+                    at = n->child[hit0 ? 0 : 1];
+                    entry = hit0 ? entry0 : entry1;
+                    continue;
+                }
+            }
+        }
+        if (top == 0)
+            return;
+        at = stack[--top].child;
+        entry = stack[top].entry;
     }
 }
 
@@ -229,7 +393,6 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
     int i;
     ws.r = r;
     ws.ctx = ctx;
-    ws.bounded = g ? g->bounded : NULL;
     ws.best_rank = 0;
     ws.found = 0;
     if (!g) {
@@ -239,7 +402,7 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
          * of the hierarchy for the rays that go down. */
         for (i = 0; i < g->unbounded_count; i++)
             consider_entry(&ws, &g->unbounded[i], tmin, &tmax);
-        bvh_traverse(&g->hierarchy, r, tmin, tmax, consider_bounded, &ws);
+        search_hierarchy(g, &ws, tmin, &tmax);
     }
     if (ws.found)
         *out = ws.best;
@@ -251,9 +414,8 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
 typedef struct transmission_search {
     const ray *r;
     geom_ctx *ctx;
-    const world_entry *bounded;
-    const object *skip;   /* already done (the cached blocker) */
-    const object *blocker; /* the object that made the light black */
+    double tmin, tmax;
+    int black; /* the light is stopped */
     rgb through;
 } transmission_search;
 
@@ -261,15 +423,15 @@ typedef struct transmission_search {
  * between tmin and tmax. The ray never moves, so each call finds the same
  * roots bit for bit and t > the last hit skips exactly the surfaces counted
  * already. Returns 1 when the light is black. */
-static int filter_through_object(transmission_search *ts, const object *o, double tmin, double tmax)
+static int filter_through_object(transmission_search *ts, const object *o)
 {
     hit h;
-    double from = tmin;
-    while (object_intersect(o, ts->r, from, tmax, &h, ts->ctx)) {
+    double from = ts->tmin;
+    while (object_intersect(o, ts->r, from, ts->tmax, &h, ts->ctx)) {
         if (h.object->casts_shadow) {
             ts->through = rgb_mul(ts->through, h.object->texture->filter);
             if (rgb_is_black(ts->through)) {
-                ts->blocker = o;
+                ts->black = 1;
                 return 1;
             }
         }
@@ -278,42 +440,185 @@ static int filter_through_object(transmission_search *ts, const object *o, doubl
     return 0;
 }
 
-static int filter_through_entry(void *user, int item, double tmin, double *tmax)
+/* Any hit of an opaque object makes black: filter_through_object's answer
+ * without looking for the nearest. */
+static int blocks(transmission_search *ts, const world_entry *e)
 {
-    transmission_search *ts = user;
-    const object *o = ts->bounded[item].object;
-    if (o != ts->skip && filter_through_object(ts, o, tmin, *tmax))
-        *tmax = -INFINITY; /* black: prunes the rest of the hierarchy */
+    hit h;
+    double t;
+    if (e->sphere) {
+        ts->ctx->tests[SHAPE_SPHERE]++;
+        if (!sphere_ray_nearest(vec3_sub(ts->r->origin, e->centre), ts->r->direction, e->radius, ts->tmin, ts->tmax,
+                                &t))
+            return 0;
+    } else if (!object_occludes(e->object, ts->r, ts->tmin, ts->tmax, &h, ts->ctx)) {
+        return 0;
+    }
+    ts->through = rgb_make(0.0, 0.0, 0.0);
+    ts->black = 1;
+    return 1;
+}
+
+/* filter_through_object for a plain sphere, from its chord: the loop there
+ * meets the roots in (tmin, tmax) in order, t0 and then t1 (a double root
+ * once), and multiplies the filter in at each. */
+static int filter_through_sphere(transmission_search *ts, const world_entry *e)
+{
+    vec3 oc = vec3_sub(ts->r->origin, e->centre);
+    const rgb filter = e->object->texture->filter;
+    double t0, t1;
+    int crossings = 0, i;
+    ts->ctx->tests[SHAPE_SPHERE]++;
+    if (ts->tmin >= 0.0 && vec3_dot(oc, ts->r->direction) > 0.0 && vec3_dot(oc, oc) > e->radius * e->radius)
+        return 0;
+    if (!sphere_line_chord(oc, ts->r->direction, e->radius, &t0, &t1))
+        return 0;
+    if (t0 > ts->tmin && t0 < ts->tmax)
+        crossings++;
+    if (t1 > ts->tmin && t1 < ts->tmax && t1 > t0)
+        crossings++;
+    for (i = 0; i < crossings; i++) {
+        ts->through = rgb_mul(ts->through, filter);
+        if (rgb_is_black(ts->through)) {
+            ts->black = 1;
+            return 1;
+        }
+    }
     return 0;
 }
 
-rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, const object **cached, geom_ctx *ctx)
+/* One entry's part of the transmission; 1 when the light is black. */
+static int filter_through_entry(transmission_search *ts, const world_entry *e)
+{
+    if (e->shadow == SHADOW_NONE)
+        return 0;
+    if (e->shadow == SHADOW_BLOCKS)
+        return blocks(ts, e);
+    if (e->sphere && e->object->texture)
+        return filter_through_sphere(ts, e);
+    return filter_through_object(ts, e->object);
+}
+
+static int filter_through_leaf(transmission_search *ts, const world_entry *e, uint32_t count)
+{
+    const world_entry *end = e + count;
+    for (; e < end; e++)
+        if (filter_through_entry(ts, e))
+            return 1;
+    return 0;
+}
+
+/* Does the ray reach child c of the node? As in the nearest-hit search, a
+ * child the ray enters beyond tmax (within the box test's widening) is
+ * passed over, so that both visit the same leaves. */
+static int transmission_reaches(const transmission_search *ts, const bvh_pair_ray *pr, const bvh_pair_node *n, int c,
+                                double *entry)
+{
+    return bvh_pair_hits_child(pr, &n->bounds[0][0][0], c, ts->tmin, ts->tmax, entry) && *entry <= ts->tmax;
+}
+
+/* Every leaf the ray reaches, near child first, as search_hierarchy visits
+ * them (the order the filters have always multiplied in); 1 when black. */
+static int transmit_in_order(const scene_geometry *g, transmission_search *ts, const bvh_pair_ray *pr,
+                             bvh_child at)
+{
+    bvh_child stack[BVH_STACK_SIZE];
+    int top = 0;
+    for (;;) {
+        if (at.count > 0) {
+            if (filter_through_leaf(ts, &g->bounded[at.first], at.count))
+                return 1;
+        } else {
+            const bvh_pair_node *n = &g->pairs[at.first];
+            double entry0, entry1;
+            int hit0 = transmission_reaches(ts, pr, n, 0, &entry0), hit1 = transmission_reaches(ts, pr, n, 1, &entry1);
+            if (hit0 && hit1) {
+                int near = entry0 <= entry1 ? 0 : 1;
+                stack[top++] = n->child[1 - near];
+                at = n->child[near];
+                continue;
+            }
+            if (hit0 || hit1) {
+                at = n->child[hit0 ? 0 : 1];
+                continue;
+            }
+        }
+        if (top == 0)
+            return 0;
+        at = stack[--top];
+    }
+}
+
+/* Every leaf the ray reaches, in whatever order is cheapest (no entry
+ * distances): for when any blocker will do; 1 when black. (Written out
+ * like transmit_in_order rather than sharing a step function with it and
+ * with the mesh's searches: the shared step measured 1.5 % more
+ * instructions per ray on the sphere grid.) */
+static int transmit_any_order(const scene_geometry *g, transmission_search *ts, const bvh_pair_ray *pr,
+                              bvh_child at)
+{
+    bvh_child stack[BVH_STACK_SIZE];
+    int top = 0;
+    for (;;) {
+        if (at.count > 0) {
+            if (filter_through_leaf(ts, &g->bounded[at.first], at.count))
+                return 1;
+        } else {
+            const bvh_pair_node *n = &g->pairs[at.first];
+            double entry;
+            int hit0 = transmission_reaches(ts, pr, n, 0, &entry), hit1 = transmission_reaches(ts, pr, n, 1, &entry);
+            if (hit0) {
+                if (hit1)
+                    stack[top++] = n->child[1];
+                at = n->child[0];
+                continue;
+            }
+            if (hit1) {
+                at = n->child[1];
+                continue;
+            }
+        }
+        if (top == 0)
+            return 0;
+        at = stack[--top];
+    }
+}
+
+static void transmit_hierarchy(const scene_geometry *g, transmission_search *ts)
+{
+    bvh_ray br;
+    bvh_pair_ray pr;
+    double entry;
+    bvh_ray_init(&br, ts->r);
+    if (!enters_root(g, &br, ts->tmin, ts->tmax, &entry) || entry > ts->tmax)
+        return;
+    bvh_pair_ray_init(&pr, &br);
+    if (g->ordered_shadows)
+        transmit_in_order(g, ts, &pr, g->root.child);
+    else
+        transmit_any_order(g, ts, &pr, g->root.child);
+}
+
+rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, geom_ctx *ctx)
 {
     const scene_geometry *g = s->geometry;
     transmission_search ts;
     int i;
     ts.r = r;
     ts.ctx = ctx;
-    ts.bounded = g ? g->bounded : NULL;
-    ts.skip = cached ? *cached : NULL;
-    ts.blocker = NULL;
+    ts.tmin = tmin;
+    ts.tmax = tmax;
+    ts.black = 0;
     ts.through = rgb_make(1.0, 1.0, 1.0);
-    /* The object that blocked this light last time is likely to again. */
-    if (ts.skip && filter_through_object(&ts, ts.skip, tmin, tmax))
-        return ts.through;
     if (!g) {
-        for (i = 0; i < s->object_count && !ts.blocker; i++)
-            if (s->objects[i] != ts.skip)
-                filter_through_object(&ts, s->objects[i], tmin, tmax);
+        for (i = 0; i < s->object_count && !ts.black; i++)
+            filter_through_object(&ts, s->objects[i]);
     } else {
-        for (i = 0; i < g->unbounded_count && !ts.blocker; i++)
-            if (g->unbounded[i].object != ts.skip)
-                filter_through_object(&ts, g->unbounded[i].object, tmin, tmax);
-        if (!ts.blocker)
-            bvh_traverse(&g->hierarchy, r, tmin, tmax, filter_through_entry, &ts);
+        for (i = 0; i < g->unbounded_count && !ts.black; i++)
+            filter_through_entry(&ts, &g->unbounded[i]);
+        if (!ts.black)
+            transmit_hierarchy(g, &ts);
     }
-    if (ts.blocker && cached)
-        *cached = ts.blocker;
     return ts.through;
 }
 

@@ -33,11 +33,11 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
 /* For shadow rays (4.9.1, 4.4.9): the light that passes between tmin and
  * tmax, the product of the filters of every shadow-casting surface in
  * between (noshadow surfaces are ignored); black as soon as an opaque one
- * is met. The product does not depend on the order of the surfaces, so one
- * pass over the hierarchy finds them all. `*cached` (may be NULL) is the
- * object that last made this light black; it is tried first and updated.
- * The answer does not depend on the cache, only the time it takes. */
-rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, const object **cached, geom_ctx *ctx);
+ * is met. One pass over the hierarchy finds them all; when two or more
+ * objects let filtered light through, they are met in the order of the
+ * nearest-hit traversal, so that the product is rounded the same way on
+ * every run. */
+rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, geom_ctx *ctx);
 
 /* Statistics of the hierarchy for benchmarks. */
 typedef struct world_stats {

@@ -67,12 +67,6 @@ render_ctx *render_ctx_new(const scene *s, const render_settings *rs, rl_error *
     camera_frame_init(&ctx->camera, &s->camera, rs->width, rs->height);
     geom_ctx_init(&ctx->geom);
     ctx->cache_row = -1;
-    ctx->shadow_cache = calloc(s->light_count > 0 ? (size_t)s->light_count : 1, sizeof *ctx->shadow_cache);
-    if (!ctx->shadow_cache) {
-        rl_error_set(err, srcloc_file(s->file), "out of memory");
-        render_ctx_free(ctx);
-        return NULL;
-    }
     ctx->cells = ctx->settings.aa_level >= 1 ? 1 << (ctx->settings.aa_level - 1) : 0;
     if (ctx->cells && allocate_cache(ctx, err) != 0) {
         render_ctx_free(ctx);
@@ -88,7 +82,6 @@ void render_ctx_free(render_ctx *ctx)
     geom_ctx_free(&ctx->geom);
     free(ctx->stack);
     free(ctx->cache);
-    free((void *)ctx->shadow_cache);
     free(ctx);
 }
 

@@ -40,7 +40,6 @@ struct render_ctx {
     geom_ctx geom;
     render_stats stats;
 
-    const object **shadow_cache; /* per light: the last object that blocked it */
     pending_ray *stack; /* the tracer's explicit stack: no C recursion */
     int stack_count, stack_capacity;
     int out_of_memory;

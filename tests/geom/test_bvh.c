@@ -343,6 +343,69 @@ START_TEST(test_in_place_build_is_the_same_tree)
 }
 END_TEST
 
+/* ---- the traversal layout --------------------------------------------------- */
+
+/* Walks the binary tree and the pair nodes together: the same leaves in the
+ * same order, each child's box copied (double) or rounded outward to the
+ * nearest float (float). Returns the number of leaves below. */
+static int check_pairs_below(const bvh *tree, int node, const bvh_pair_node *pairs, const bvh_float_pair_node *floats,
+                             bvh_child child, int *next_pair)
+{
+    const bvh_node *n = &tree->nodes[node];
+    int c, side, axis, children[2];
+    if (n->count > 0) {
+        ck_assert_msg(child.count == (uint32_t)n->count && child.first == (uint32_t)n->first,
+                      "leaf %d: (%u, %u), expected (%d, %d)", node, child.first, child.count, n->first, n->count);
+        return 1;
+    }
+    ck_assert_msg(child.count == 0 && child.first == (uint32_t)*next_pair, "inner node %d: pair %u, expected %d", node,
+                  child.first, *next_pair);
+    (*next_pair)++;
+    children[0] = node + 1;
+    children[1] = n->first;
+    for (c = 0; c < 2; c++)
+        for (side = 0; side < 2; side++)
+            for (axis = 0; axis < 3; axis++) {
+                double exact = tree->nodes[children[c]].bounds[side][axis];
+                float rounded = floats[child.first].bounds[side][axis][c];
+                ck_assert(pairs[child.first].bounds[side][axis][c] == exact);
+                ck_assert_msg(side == 0 ? rounded <= exact && nextafterf(rounded, INFINITY) > exact
+                                        : rounded >= exact && nextafterf(rounded, -INFINITY) < exact,
+                              "node %d child %d: %.9g does not round %.17g outward", node, c, rounded, exact);
+            }
+    ck_assert(memcmp(&pairs[child.first].child, &floats[child.first].child, sizeof pairs->child) == 0);
+    return check_pairs_below(tree, children[0], pairs, floats, pairs[child.first].child[0], next_pair) +
+           check_pairs_below(tree, children[1], pairs, floats, pairs[child.first].child[1], next_pair);
+}
+
+START_TEST(test_pair_nodes_follow_the_tree)
+{
+    int count = _i == 0 ? 1 : _i == 1 ? 5 : 3000;
+    draw d = {57, 0};
+    bbox *boxes = random_boxes(count, &d);
+    bvh tree;
+    bvh_pair_node *pairs;
+    bvh_float_pair_node *floats;
+    bvh_root root, float_root;
+    int next_pair = 0, leaves = 0, i;
+    ck_assert_int_eq(bvh_build(&tree, boxes, count, &test_options), 0);
+    ck_assert_int_eq(bvh_make_pairs(&tree, &pairs, &root), 0);
+    ck_assert_int_eq(bvh_make_float_pairs(&tree, &floats, &float_root), 0);
+    ck_assert(memcmp(root.bounds, tree.nodes[0].bounds, sizeof root.bounds) == 0);
+    ck_assert(memcmp(&root.child, &float_root.child, sizeof root.child) == 0);
+    for (i = 0; i < 3; i++)
+        ck_assert(float_root.bounds[0][i] <= root.bounds[0][i] && float_root.bounds[1][i] >= root.bounds[1][i]);
+    leaves = check_pairs_below(&tree, 0, pairs, floats, root.child, &next_pair);
+    ck_assert_int_eq(next_pair, (tree.node_count - 1) / 2);
+    ck_assert_int_eq(leaves, (tree.node_count + 1) / 2);
+    ck_assert(count > 1 || (pairs == NULL && floats == NULL));
+    free(pairs);
+    free(floats);
+    bvh_free(&tree);
+    free(boxes);
+}
+END_TEST
+
 /* ---- the slab test ------------------------------------------------------- */
 
 typedef struct slab_case {
@@ -419,6 +482,7 @@ Suite *suite_bvh(void)
                         (int)(sizeof awkward_cases / sizeof awkward_cases[0]));
     tcase_add_test(tc, test_empty_tree);
     tcase_add_test(tc, test_in_place_build_is_the_same_tree);
+    tcase_add_loop_test(tc, test_pair_nodes_follow_the_tree, 0, 3);
     tcase_add_loop_test(tc, test_slab_cases, 0, (int)(sizeof slab_cases / sizeof slab_cases[0]));
     tcase_add_test(tc, test_flat_box);
     suite_add_tcase(s, tc);

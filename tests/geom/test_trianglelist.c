@@ -246,8 +246,16 @@ START_TEST(test_list_matches_triangles_one_by_one)
         expected = nearest_one_by_one(corners, count, &local, &t, &which);
         got = object_intersect(list, &r, 0.0, INFINITY, &h, &ctx);
         ck_assert_msg(got == expected, "'%s' ray %d: list hit %d, triangles %d", sc->name, i, got, expected);
+        /* Shadow rays ask for any hit: one exists exactly when the nearest
+         * does, none before the nearest, and one just after it. */
+        ck_assert_msg(object_occludes(list, &r, 0.0, INFINITY, &h, &ctx) == expected, "'%s' ray %d: any hit", sc->name,
+                      i);
         if (!got)
             continue;
+        ck_assert_msg(!object_occludes(list, &r, 0.0, t, &h, &ctx), "'%s' ray %d: a hit before the nearest", sc->name, i);
+        ck_assert_msg(object_occludes(list, &r, 0.0, nextafter(t, INFINITY), &h, &ctx) && h.t == t,
+                      "'%s' ray %d: no hit up to just past the nearest", sc->name, i);
+        got = object_intersect(list, &r, 0.0, INFINITY, &h, &ctx);
         hits++;
         ck_assert_msg(h.t == t, "'%s' ray %d: list t = %.17g, triangles %.17g", sc->name, i, h.t, t);
         trianglelist_corners(list, h.part, kept);

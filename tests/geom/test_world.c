@@ -11,6 +11,7 @@
 
 #include "geom/box.h"
 #include "geom/bvh.h"
+#include "geom/csg.h"
 #include "geom/plane.h"
 #include "geom/sphere.h"
 #include "geom/triangle.h"
@@ -253,6 +254,164 @@ START_TEST(test_ties_go_to_the_earlier_object)
 }
 END_TEST
 
+/* ---- plain spheres and shadow rays ------------------------------------------ */
+
+/* The world tests an untransformed sphere from its own copy of the centre
+ * and radius: the hit must be the one object_intersect finds, to the bit. */
+START_TEST(test_plain_spheres_match_object_intersect)
+{
+    scene *s = sphere_cloud(500);
+    geom_ctx ctx;
+    draw d = {41, 0};
+    int i, j, hits = 0;
+    geom_ctx_init(&ctx);
+    prepare(s, 1);
+    for (i = 0; i < 5000; i++) {
+        ray r;
+        hit h, best;
+        int found = 0, best_index = -1, got;
+        double tmin = i % 4 ? 0.0 : 2.0;
+        r.origin = next_in_cube(&d, 12.0);
+        r.direction = vec3_sub(next_in_cube(&d, 12.0), r.origin);
+        for (j = 0; j < s->object_count; j++)
+            if (object_intersect(s->objects[j], &r, tmin, found ? best.t : INFINITY, &h, &ctx)) {
+                best = h;
+                best_index = j;
+                found = 1;
+            }
+        got = scene_intersect(s, &r, tmin, INFINITY, &h, &ctx);
+        ck_assert_msg(got == found, "ray %d: world %d, object_intersect %d", i, got, found);
+        if (!found)
+            continue;
+        hits++;
+        ck_assert_msg(h.object == s->objects[best_index] && h.t == best.t && h.part == 0 && h.u == 0.0 && h.v == 0.0 &&
+                          !h.flipped,
+                      "ray %d: world t %.17g, object_intersect t %.17g (object %d)", i, h.t, best.t, best_index);
+    }
+    ck_assert_msg(hits > 1000, "only %d hits: the test is too weak", hits);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+}
+END_TEST
+
+static const texture *owned_texture(scene *s, rgb filter)
+{
+    texture *t = malloc(sizeof *t);
+    ck_assert_ptr_nonnull(t);
+    ck_assert_int_eq(texture_init_default(t), 0);
+    t->filter = filter;
+    ck_assert_int_eq(scene_own_texture(s, t), 0);
+    return t;
+}
+
+/* Opaque and noshadow objects of every kind, plain and transformed spheres,
+ * a Csg of an opaque and a noshadow sphere, a mesh, a floor, and
+ * `filtering` transparent spheres. */
+static scene *shadow_scene(int filtering)
+{
+    scene *s = scene_new("shadows.rl");
+    const texture *opaque = owned_texture(s, rgb_make(0, 0, 0));
+    const texture *glass[3];
+    draw d = {7, 0};
+    xform stretch = xform_scale(vec3_make(1.0, 2.0, 0.5));
+    object *o, *list, *csg;
+    int i, line = 1;
+    glass[0] = owned_texture(s, rgb_make(0.9, 0.8, 0.7));
+    glass[1] = owned_texture(s, rgb_make(0.3, 0.6, 0.95));
+    glass[2] = owned_texture(s, rgb_make(0.5, 0.25, 0.75));
+    for (i = 0; i < 200; i++) {
+        vec3 c = next_in_cube(&d, 15.0);
+        switch (i % 4) {
+        case 0: o = add(s, sphere_new(c, next_range(&d, 0.3, 1.5)), line++); break;
+        case 1: o = add(s, box_new(c, vec3_add(c, vec3_abs(next_in_cube(&d, 1.5)))), line++); break;
+        case 2:
+            o = add(s, sphere_new(c, 0.8), line++);
+            object_apply_transform(o, &stretch);
+            break;
+        default:
+            o = add(s, triangle_new(c, vec3_add(c, next_in_cube(&d, 2.0)), vec3_add(c, next_in_cube(&d, 2.0))), line++);
+            break;
+        }
+        o->texture = opaque;
+        o->casts_shadow = i % 7 != 3;
+    }
+    list = add(s, trianglelist_new(), line++);
+    for (i = 0; i < 100; i++) {
+        vec3 c = next_in_cube(&d, 15.0);
+        trianglelist_add(list, c, vec3_add(c, next_in_cube(&d, 1.5)), vec3_add(c, next_in_cube(&d, 1.5)));
+    }
+    list->texture = opaque;
+    csg = csg_new(CSG_OR);
+    ck_assert_int_eq(scene_own_object(s, csg), 0);
+    for (i = 0; i < 2; i++) {
+        o = sphere_new(vec3_make(3.0 * i, 1, 2), 2.0);
+        ck_assert_int_eq(scene_own_object(s, o), 0);
+        o->texture = opaque;
+        o->casts_shadow = i == 0;
+        ck_assert_int_eq(csg_add(csg, o, 0), 0);
+    }
+    ck_assert_int_eq(scene_add_top_level(s, csg), 0);
+    o = add(s, plane_new(vec3_make(0, 0, 1), -16.0), line++);
+    o->texture = opaque;
+    for (i = 0; i < filtering; i++) {
+        o = add(s, sphere_new(vec3_make(-4.0 + 4.0 * i, 0, 0), 3.0), line++);
+        o->texture = glass[i];
+    }
+    return s;
+}
+
+/* Shadow rays see what a plain walk over every object sees (the prepared
+ * objects without the world: each object's surfaces one by one, in file
+ * order): with at most one object that filters light, exactly (the product
+ * is that object's alone); with three, up to the rounding of a product of
+ * a different order. Every run of the same ray gives the same bits. */
+START_TEST(test_transmission_matches_every_object)
+{
+    int filtering = _i == 0 ? 0 : _i == 1 ? 1 : 3;
+    scene *with = shadow_scene(filtering), *without = shadow_scene(filtering);
+    geom_ctx ctx;
+    draw d = {19, 0};
+    int i, black = 0, tinted = 0, clear = 0;
+    geom_ctx_init(&ctx);
+    prepare(with, 1);
+    prepare(without, 0);
+    scene_geometry_free(without->geometry);
+    without->geometry = NULL;
+    for (i = 0; i < 20000; i++) {
+        vec3 from = next_in_cube(&d, 18.0), to = next_in_cube(&d, 18.0);
+        vec3 delta = vec3_sub(to, from);
+        double distance = vec3_length(delta);
+        rgb a, b, again;
+        ray r;
+        r.origin = from;
+        r.direction = vec3_scale(delta, 1.0 / distance);
+        a = scene_transmission(with, &r, 0.0, distance, &ctx);
+        again = scene_transmission(with, &r, 0.0, distance, &ctx);
+        b = scene_transmission(without, &r, 0.0, distance, &ctx);
+        ck_assert_msg(a.r == again.r && a.g == again.g && a.b == again.b, "ray %d: not the same twice", i);
+        if (filtering <= 1)
+            ck_assert_msg(a.r == b.r && a.g == b.g && a.b == b.b,
+                          "%d filtering, ray %d: world (%.17g %.17g %.17g), every object (%.17g %.17g %.17g)",
+                          filtering, i, a.r, a.g, a.b, b.r, b.g, b.b);
+        else
+            ck_assert_msg(fabs(a.r - b.r) <= 1e-15 && fabs(a.g - b.g) <= 1e-15 && fabs(a.b - b.b) <= 1e-15,
+                          "%d filtering, ray %d: world (%.17g %.17g %.17g), every object (%.17g %.17g %.17g)",
+                          filtering, i, a.r, a.g, a.b, b.r, b.g, b.b);
+        if (rgb_is_black(a))
+            black++;
+        else if (a.r == 1.0 && a.g == 1.0 && a.b == 1.0)
+            clear++;
+        else
+            tinted++;
+    }
+    ck_assert_msg(black > 1000 && clear > 1000 && (filtering == 0 ? tinted == 0 : tinted > 100),
+                  "%d filtering: %d black, %d clear, %d tinted: the test is too weak", filtering, black, clear, tinted);
+    geom_ctx_free(&ctx);
+    scene_free(with);
+    scene_free(without);
+}
+END_TEST
+
 /* ---- unbounded objects, bounding volumes ------------------------------------ */
 
 START_TEST(test_unbounded_objects_are_found_beside_the_hierarchy)
@@ -390,7 +549,7 @@ static bbox failing_bounds(const object *o)
 }
 
 static const shape_ops failing_ops = {SHAPE_SPHERE, "failing", 0,    NULL, NULL, NULL, NULL, NULL, failing_bounds,
-                                      NULL,         failing_prepare, NULL};
+                                      NULL,         failing_prepare, NULL, NULL};
 
 START_TEST(test_prepare_errors_come_back)
 {
@@ -472,6 +631,8 @@ Suite *suite_world(void)
     tcase_add_test(tc, test_without_hierarchy_every_object_is_tested);
     tcase_add_test(tc, test_hierarchy_matches_linear_search);
     tcase_add_test(tc, test_ties_go_to_the_earlier_object);
+    tcase_add_test(tc, test_plain_spheres_match_object_intersect);
+    tcase_add_loop_test(tc, test_transmission_matches_every_object, 0, 3);
     tcase_add_test(tc, test_unbounded_objects_are_found_beside_the_hierarchy);
     tcase_add_test(tc, test_user_bounding_volumes);
     tcase_add_test(tc, test_degenerate_objects_are_left_out_with_a_warning);
