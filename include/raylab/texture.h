@@ -168,4 +168,10 @@ void texture_free(texture *t);
  * pattern and colormap. */
 rgb texture_color_at(const texture *t, vec3 p);
 
+/* Does the texture have one colour everywhere (pattern none and no image:
+ * transforms and turbulence then move nothing that shows)? Its colour is
+ * texture_uniform_color, which is texture_color_at's at every point. */
+int texture_is_uniform(const texture *t);
+rgb texture_uniform_color(const texture *t);
+
 #endif

@@ -318,10 +318,47 @@ static int convert_with_strtod(const char *s, size_t n, double *value)
     return 0;
 }
 
+/* The numbers scene files are mostly made of, [+-] digits [. digits] with
+ * at most 18 digits in all, read in one pass: the same value as the general
+ * path below (the digits are the mantissa, the fraction digits the negative
+ * exponent, and Clinger's fast path applies). Returns -1 for anything else,
+ * which the general path then reads or refuses. */
+static int number_fast(const char *s, size_t n, double *value)
+{
+    const char *p = s, *end = s + n, *digits_start;
+    uint64_t mantissa = 0;
+    int negative = 0, fraction = 0, digits;
+    double v;
+    if (FLT_EVAL_METHOD != 0)
+        return -1;
+    if (p < end && (*p == '+' || *p == '-'))
+        negative = *p++ == '-';
+    for (digits_start = p; p < end && (unsigned)(*p - '0') <= 9u; p++)
+        mantissa = mantissa * 10 + (unsigned)(*p - '0');
+    digits = (int)(p - digits_start);
+    if (p < end && *p == '.') {
+        for (digits_start = ++p; p < end && (unsigned)(*p - '0') <= 9u; p++)
+            mantissa = mantissa * 10 + (unsigned)(*p - '0');
+        fraction = (int)(p - digits_start);
+    }
+    if (p != end || digits + fraction == 0 || digits + fraction > 18 || fraction > 22 ||
+        mantissa > ((uint64_t)1 << 53))
+        return -1;
+    if (mantissa == 0) {
+        *value = negative ? -0.0 : 0.0;
+        return 0;
+    }
+    v = (double)mantissa / exact_powers_of_ten[fraction];
+    *value = negative ? -v : v;
+    return 0;
+}
+
 int token_number(const token *t, double *value, const char **why)
 {
     decimal d;
     double v;
+    if (t->kind == TOKEN_WORD && number_fast(t->text, t->length, value) == 0)
+        return 0;
     if (t->kind != TOKEN_WORD || scan_decimal(t->text, t->length, &d) != 0) {
         *why = "not a number";
         return -1;

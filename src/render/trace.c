@@ -170,7 +170,7 @@ static void trace_pending(render_ctx *ctx, const pending_ray *pr, rgb *pixel)
     fog = fog_intensity(h.t, rs->fog_distance);
     if (fog > 0.0)
         *pixel = rgb_add(*pixel, rgb_scale(rgb_mul(pr->weight, rs->fog_color), fog));
-    keep = rgb_scale(pr->weight, 1.0 - fog);
+    keep = fog > 0.0 ? rgb_scale(pr->weight, 1.0 - fog) : pr->weight; /* (x * 1.0 is x) */
     if (rs->quickscan) {
         /* 4.12.9: the colormap's colour at 0, lit from the eye. */
         rgb base = colormap_lookup(&sp.texture->map, 0.0);
@@ -178,7 +178,10 @@ static void trace_pending(render_ctx *ctx, const pending_ray *pr, rgb *pixel)
         *pixel = rgb_add(*pixel, rgb_mul(keep, rgb_scale(base, facing)));
         return;
     }
-    sp.color = texture_color_at(sp.texture, affine_point(&h.object->world_to_texture, sp.point));
+    /* A texture of one colour needs no point in texture space. */
+    sp.color = texture_is_uniform(sp.texture)
+                   ? texture_uniform_color(sp.texture)
+                   : texture_color_at(sp.texture, affine_point(&h.object->world_to_texture, sp.point));
     *pixel = rgb_add(*pixel, rgb_mul(keep, local_light(ctx, pr, &sp)));
     spawn_children(ctx, pr, &sp, keep);
 }

@@ -76,3 +76,8 @@ rgb texture_color_at(const texture *t, vec3 p)
         return color;
     return colormap_lookup(&t->map, pattern_value(t->pattern, q));
 }
+
+int texture_is_uniform(const texture *t) { return t->pattern == PATTERN_NONE && !t->image; }
+
+/* 4.4.3.13: pattern none takes the colour at index 0. */
+rgb texture_uniform_color(const texture *t) { return colormap_lookup(&t->map, 0.0); }

@@ -1,5 +1,8 @@
 /* The tokenizer: words, sections, :end, comments (4.13), case (4.1),
  * positions, and the bytes it refuses. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "parse/lexer.h"
@@ -177,6 +180,40 @@ START_TEST(numbers_read_exactly)
 }
 END_TEST
 
+/* Random decimals of every length up to 22 digits, with and without a sign,
+ * a point and an exponent, read as strtod reads them (correctly rounded;
+ * the test runs in the C locale). */
+START_TEST(numbers_match_strtod)
+{
+    draw d = {404, 0};
+    char text[64];
+    int i;
+    for (i = 0; i < 50000; i++) {
+        int digits = 1 + (int)(next_unit(&d) * 22), point = (int)(next_unit(&d) * (digits + 2)), k, n = 0;
+        token t;
+        double v, expected;
+        const char *why;
+        if (next_unit(&d) < 0.3)
+            text[n++] = next_unit(&d) < 0.5 ? '-' : '+';
+        for (k = 0; k < digits; k++) {
+            if (k == point)
+                text[n++] = '.';
+            text[n++] = (char)('0' + (int)(next_unit(&d) * (k == 0 && next_unit(&d) < 0.3 ? 1 : 10)));
+        }
+        if (next_unit(&d) < 0.1)
+            n += snprintf(text + n, sizeof text - (size_t)n, "e%d", (int)(next_unit(&d) * 40) - 20);
+        text[n] = '\0';
+        t.kind = TOKEN_WORD;
+        t.text = text;
+        t.length = (size_t)n;
+        expected = strtod(text, NULL);
+        ck_assert_msg(token_number(&t, &v, &why) == 0, "'%s' refused: %s", text, why);
+        ck_assert_msg(v == expected && signbit(v) == signbit(expected), "'%s' read as %.17g, strtod %.17g", text, v,
+                      expected);
+    }
+}
+END_TEST
+
 static const char *const bad_numbers[] = {"1e999", "-1e999", "1e-999", "nan", "inf", "-inf", "1.2.3", "1e",
                                           "--1",   "0x10",   "1,5",    "",    ".",   "e5",  "1e+",  "2#x",
                                           "12abc", "+",      "1 "};
@@ -231,6 +268,7 @@ Suite *suite_lexer(void)
     tcase_add_loop_test(tc, refused_bytes, 0, (int)(sizeof bad_inputs / sizeof bad_inputs[0]));
     tcase_add_test(tc, long_token_refused);
     tcase_add_loop_test(tc, numbers_read_exactly, 0, (int)(sizeof good_numbers / sizeof good_numbers[0]));
+    tcase_add_test(tc, numbers_match_strtod);
     tcase_add_loop_test(tc, numbers_refused, 0, (int)(sizeof bad_numbers / sizeof bad_numbers[0]));
     tcase_add_test(tc, integers);
     suite_add_tcase(s, tc);
