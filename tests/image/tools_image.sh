@@ -24,7 +24,7 @@ expect_line() {
 "$PATTERN" a.ppm 37 11
 # ---- rl-imgdiff ----
 expect_exit 0 "$TOOLS/rl-imgdiff" a.ppm a.ppm
-expect_line out.txt "37x11: largest difference 0, 0 pixels (0.0000%) differ by more than 1, PSNR inf dB: within tolerance"
+expect_line out.txt "37x11: largest difference 0, 0 pixels (0.0000%) differ by more than 1, largest cluster 0, PSNR inf dB: within tolerance"
 
 # The header is 13 bytes ("P6\n37 11\n255\n"); pixel (5, 2) green is byte
 # 13 + (2 * 37 + 5) * 3 + 1. 
@@ -34,23 +34,54 @@ cp a.ppm one.ppm
 if [ "$old" -ge 128 ]; then new=$((old - 1)); else new=$((old + 1)); fi
 set_sample one.ppm $offset $new
 expect_exit 0 "$TOOLS/rl-imgdiff" a.ppm one.ppm
-expect_line out.txt "37x11: largest difference 1, 0 pixels (0.0000%) differ by more than 1, PSNR 79.00 dB: within tolerance"
+expect_line out.txt "37x11: largest difference 1, 0 pixels (0.0000%) differ by more than 1, largest cluster 0, PSNR 79.00 dB: within tolerance"
 
 cp a.ppm two.ppm
 if [ "$old" -ge 128 ]; then new=$((old - 2)); else new=$((old + 2)); fi
 set_sample two.ppm $offset $new
 # 1 pixel of 407 is 0.2457 %, over the default 0.1 %.
 expect_exit 1 "$TOOLS/rl-imgdiff" a.ppm two.ppm
-expect_line out.txt "37x11: largest difference 2, 1 pixels (0.2457%) differ by more than 1, PSNR 72.98 dB: DIFFERENT"
+expect_line out.txt "37x11: largest difference 2, 1 pixels (0.2457%) differ by more than 1, largest cluster 1, PSNR 72.98 dB: DIFFERENT"
 expect_exit 0 "$TOOLS/rl-imgdiff" a.ppm two.ppm --max-fraction 0.003
 expect_exit 0 "$TOOLS/rl-imgdiff" --max-level 2 a.ppm two.ppm
 expect_exit 1 "$TOOLS/rl-imgdiff" a.ppm one.ppm --max-level 0 --max-fraction 0
+expect_exit 1 "$TOOLS/rl-imgdiff" a.ppm two.ppm --max-fraction 0.003 --max-cluster 0
+
+# The largest cluster: differing pixels 8-connected, whichever row joins
+# them. mask_image FILE W H "x,y ...": those pixels light, the rest dark.
+mask_image() {
+    LC_ALL=C awk -v w="$2" -v h="$3" -v points="$4" 'BEGIN {
+        n = split(points, p, " "); for (i = 1; i <= n; i++) lit[p[i]] = 1
+        printf "P6\n%d %d\n255\n", w, h
+        for (y = 0; y < h; y++) for (x = 0; x < w; x++) { c = ((x "," y) in lit) ? 200 : 10; printf "%c%c%c", c, c, c } }' >"$1"
+}
+mask_image m-dark.ppm 12 8 ""
+mask_image m-speck.ppm 12 8 "5,5"
+# a U whose arms meet only at the bottom, diagonally: one cluster of 11
+mask_image m-u.ppm 12 8 "1,1 1,2 1,3 1,4 5,1 5,2 5,3 5,4 2,5 3,6 4,5"
+# a corner of 3 and an arch of 6 joined by a diagonal on its last row
+mask_image m-two.ppm 12 8 "0,0 1,0 0,1 9,5 10,5 11,5 10,6 11,7 9,7"
+# a diagonal line of 8, and a lone pixel in the last column
+mask_image m-diagonal.ppm 12 8 "0,0 1,1 2,2 3,3 4,4 5,5 6,6 7,7 11,0"
+# case: file, pixels that differ, largest cluster, percent, PSNR
+for case in speck:1:1:1.0417:22.38 u:11:11:11.4583:11.96 two:9:6:9.3750:12.84 diagonal:9:8:9.3750:12.84; do
+    IFS=: read -r file pixels cluster percent psnr <<EOF
+$case
+EOF
+    expect_exit 0 "$TOOLS/rl-imgdiff" m-dark.ppm m-$file.ppm --max-fraction 1 --max-cluster $cluster
+    expect_line out.txt "12x8: largest difference 190, $pixels pixels ($percent%) differ by more than 1, largest cluster $cluster, PSNR $psnr dB: within tolerance"
+    expect_exit 1 "$TOOLS/rl-imgdiff" m-dark.ppm m-$file.ppm --max-fraction 1 --max-cluster $((cluster - 1))
+done
+# the default allows clusters of 4 (with the fraction opened up)
+expect_exit 0 "$TOOLS/rl-imgdiff" m-dark.ppm m-speck.ppm --max-fraction 1
+expect_exit 1 "$TOOLS/rl-imgdiff" m-dark.ppm m-two.ppm --max-fraction 1
+expect_exit 2 "$TOOLS/rl-imgdiff" a.ppm a.ppm --max-cluster -1
 
 # Formats do not matter, only pixels.
 "$TOOLS/rl-convert" a.ppm a.iff || fail "rl-convert to IFF"
 "$TOOLS/rl-convert" two.ppm two.tga || fail "rl-convert to TGA"
 expect_exit 1 "$TOOLS/rl-imgdiff" a.iff two.tga
-expect_line out.txt "37x11: largest difference 2, 1 pixels (0.2457%) differ by more than 1, PSNR 72.98 dB: DIFFERENT"
+expect_line out.txt "37x11: largest difference 2, 1 pixels (0.2457%) differ by more than 1, largest cluster 1, PSNR 72.98 dB: DIFFERENT"
 
 # The difference picture: |a - b| x 8, here one sample of 16, the rest 0;
 # written even within tolerance.
