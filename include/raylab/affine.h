@@ -21,9 +21,6 @@ affine affine_rotation_degrees(vec3 degrees);
 /* The map "apply inner, then outer". */
 affine affine_compose(const affine *outer, const affine *inner);
 
-/* Returns 0 and the inverse, or -1 when the map is singular. */
-int affine_invert(const affine *a, affine *inverse);
-
 int affine_is_identity(const affine *a);
 
 static inline vec3 affine_point(const affine *a, vec3 p)

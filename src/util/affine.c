@@ -91,34 +91,6 @@ affine affine_compose(const affine *outer, const affine *inner)
     return r;
 }
 
-int affine_invert(const affine *a, affine *inverse)
-{
-    const double (*m)[4] = a->m;
-    double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
-    double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
-    double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
-    double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
-    double inv;
-    affine r;
-    int i;
-    if (det == 0.0 || !isfinite(det))
-        return -1;
-    inv = 1.0 / det;
-    r.m[0][0] = c00 * inv;
-    r.m[1][0] = c01 * inv;
-    r.m[2][0] = c02 * inv;
-    r.m[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * inv;
-    r.m[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * inv;
-    r.m[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * inv;
-    r.m[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * inv;
-    r.m[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * inv;
-    r.m[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * inv;
-    for (i = 0; i < 3; i++)
-        r.m[i][3] = -(r.m[i][0] * m[0][3] + r.m[i][1] * m[1][3] + r.m[i][2] * m[2][3]);
-    *inverse = r;
-    return 0;
-}
-
 int affine_is_identity(const affine *a)
 {
     affine id = affine_identity();
