@@ -7,6 +7,8 @@
 #include "raylab/parser.h"
 #include "raylab/render.h"
 #include "render/render_internal.h"
+#include "render/rng.h"
+#include "shade/lighting.h"
 #include "support.h"
 
 typedef struct rig {
@@ -112,6 +114,100 @@ START_TEST(soft_shadow_half_occluded)
 }
 END_TEST
 
+/* A shadow ray stops at the light: an object beyond it casts no shadow,
+ * even one that has just blocked the same light for another point (the
+ * per-light cache of the last blocker). A sphere at z = 15 and a ceiling
+ * z = 20 lie beyond a light at z = 10 from the floor; the ceiling point
+ * (0, 0, 20) is shadowed by the sphere, the floor point (0, 0, 0) is not. */
+#define BEYOND_SCENE(light_extra)                                                                          \
+    "Plane: texture: color 1 1 1 ambient 0.2 diffuse 0.8 phong 0 :end :end "                               \
+    "Plane: normal 0 0 -1 offset -20 texture: color 1 1 1 ambient 0.2 diffuse 0.8 phong 0 :end :end "      \
+    "Sphere: centre 0 0 15 radius 2 texture: color 1 1 1 :end :end "                                       \
+    "Light: location 0 0 10 " light_extra " :end "
+
+START_TEST(occluder_beyond_the_light_casts_no_shadow)
+{
+    static const char *const lights[] = {"", "size 2 softness 3 jitter 0", "size 2 softness 4 jitter 1"};
+    static const char *const scenes[] = {BEYOND_SCENE(""), BEYOND_SCENE("size 2 softness 3 jitter 0"),
+                                         BEYOND_SCENE("size 2 softness 4 jitter 1")};
+    int n;
+    for (n = 0; n < 3; n++) {
+        rig r = rig_open(scenes[n], 8, 8);
+        rgb c;
+        unsigned long long rays = n == 0 ? 1 : n == 1 ? 16 : 25;
+        /* the ceiling point, from below the ceiling and above the sphere:
+         * every shadow ray meets the sphere; only the ambient 0.2 */
+        c = trace_towards(&r, vec3_make(3, -3, 18), vec3_make(0, 0, 20));
+        ck_assert_msg(NEAR(c.r, 0.2) && NEAR(c.g, 0.2) && NEAR(c.b, 0.2), "light '%s', ceiling: (%.17g %g %g)",
+                      lights[n], c.r, c.g, c.b);
+        ck_assert_uint_eq(r.ctx->stats.shadow_rays, rays);
+        /* the floor point: the sphere and the ceiling are beyond the light:
+         * fully lit, N.L = 1 */
+        c = trace_towards(&r, eye, vec3_make(0, 0, 0));
+        ck_assert_msg(NEAR(c.r, 1.0) && NEAR(c.g, 1.0) && NEAR(c.b, 1.0), "light '%s', floor: (%.17g %g %g)",
+                      lights[n], c.r, c.g, c.b);
+        ck_assert_uint_eq(r.ctx->stats.shadow_rays, 2 * rays);
+        rig_close(&r);
+    }
+}
+END_TEST
+
+/* The soft shadow of an edge that cuts the light's cells, with jitter 1:
+ * a box over y > 0.5 at 8 <= z <= 8.5 above the floor point (0, 0, 0),
+ * under a light of diameter 2 at z = 10. A shadow ray to the disc point
+ * (x, y, 10) is blocked when 0.85 y > 0.5. The disc points are those the
+ * tracer draws (the hash of the camera ray's id and the cell, 4.10.3), so
+ * the lit fraction is known exactly; it differs from the unjittered one. */
+static int blocked_samples(int softness, double jitter, uint64_t id)
+{
+    light_disc disc;
+    int i, j, cells = softness + 1, blocked = 0;
+    light_disc_facing(&disc, vec3_make(0, 0, 10), 2.0, softness, vec3_make(0, 0, 0));
+    for (j = 0; j < cells; j++) {
+        for (i = 0; i < cells; i++) {
+            uint64_t key = (uint64_t)(j * cells + i) ^ ((uint64_t)RNG_SOFT_SHADOW << 60);
+            uint64_t h = rng_hash2(id, key);
+            vec3 p = light_disc_sample(&disc, i, j, jitter, rng_unit_high(h), rng_unit_low(h));
+            ck_assert_msg(fabs(0.85 * p.y - 0.5) > 1e-6, "cell %d %d: too close to the edge to tell", i, j);
+            blocked += 0.85 * p.y > 0.5;
+        }
+    }
+    return blocked;
+}
+
+START_TEST(soft_shadow_with_jitter)
+{
+    static const char *const scene_text =
+        "Plane: texture: color 1 1 1 ambient 0.2 diffuse 0.8 phong 0 :end :end "
+        "Box: corners -5 0.5 8 5 5 8.5 :end "
+        "Light: location 0 0 10 size 2 softness %d jitter %g :end";
+    static const double jitters[] = {0.0, 0.5, 1.0};
+    char text[512];
+    int softness, n, unjittered = -1;
+    for (softness = 3; softness <= 7; softness += 4) {
+        for (n = 0; n < 3; n++) {
+            int cells = (softness + 1) * (softness + 1);
+            int blocked = blocked_samples(softness, jitters[n], 7);
+            rig r;
+            rgb c;
+            snprintf(text, sizeof text, scene_text, softness, jitters[n]);
+            r = rig_open(text, 8, 8);
+            c = trace_towards(&r, vec3_make(0, -3, 3), vec3_make(0, 0, 0));
+            ck_assert_msg(NEAR(c.r, 0.2 + 0.8 * (double)(cells - blocked) / cells),
+                          "softness %d jitter %g: %.17g, expected %d of %d samples blocked", softness, jitters[n],
+                          c.r, blocked, cells);
+            ck_assert_uint_eq(r.ctx->stats.shadow_rays, (unsigned)cells);
+            if (n == 0)
+                unjittered = blocked;
+            else if (n == 2)
+                ck_assert_msg(blocked != unjittered, "softness %d: jitter 1 blocks as many samples (%d) as none",
+                              softness, blocked);
+            rig_close(&r);
+        }
+    }
+}
+END_TEST
+
 START_TEST(mirror_reflects)
 {
     /* A perfect black mirror (no local light: ambient, diffuse, phong 0)
@@ -125,7 +221,8 @@ START_TEST(mirror_reflects)
     /* the mirrored ray, from just above the mirror point, sees the sphere's
      * underside as the mirror does */
     direct = trace_towards(&r, vec3_make(0, 0, 1e-7), vec3_make(0, 3, 1 + 1e-7));
-    ck_assert_msg(fabs(via_mirror.r - direct.r) < 1e-5 && fabs(via_mirror.g - direct.g) < 1e-5,
+    ck_assert_msg(fabs(via_mirror.r - direct.r) < 1e-5 && fabs(via_mirror.g - direct.g) < 1e-5 &&
+                      fabs(via_mirror.b - direct.b) < 1e-5,
                   "mirror (%g %g %g) direct (%g %g %g)", via_mirror.r, via_mirror.g, via_mirror.b, direct.r,
                   direct.g, direct.b);
     ck_assert(via_mirror.r > 0.0);
@@ -168,8 +265,10 @@ START_TEST(refraction_through_a_slab)
     in.origin = vec3_make(-1.2, 0, 2);
     in.direction = vec3_normalize(vec3_make(1, 0, -1));
     c = trace_camera_ray(r.ctx, &in, 1);
-    ck_assert_msg(fabs(c.r - expected) < 1e-9 || fabs(c.r - (1.0 - expected)) < 1e-9,
-                  "red %.17g, expected frac(x) of x = %.17g", c.r, x_floor);
+    /* 4.4.3.5: gradient is frac(z) in texture space; rotate 0 90 0 carries
+     * texture z to world +x, so the red is frac(x), rising with x */
+    ck_assert_msg(fabs(c.r - expected) < 1e-9 && c.g == 0.0 && c.b == 0.0,
+                  "(%.17g %g %g), expected red frac(x) = %.17g of x = %.17g", c.r, c.g, c.b, expected, x_floor);
     ck_assert(r.ctx->stats.refracted_rays == 2);
     rig_close(&r);
 }
@@ -274,6 +373,8 @@ Suite *suite_trace(void)
     tcase_add_test(tc, shadow_and_noshadow);
     tcase_add_test(tc, filtered_shadow_is_tinted);
     tcase_add_test(tc, soft_shadow_half_occluded);
+    tcase_add_test(tc, occluder_beyond_the_light_casts_no_shadow);
+    tcase_add_test(tc, soft_shadow_with_jitter);
     tcase_add_test(tc, mirror_reflects);
     tcase_add_test(tc, clear_glass_is_invisible);
     tcase_add_test(tc, refraction_through_a_slab);

@@ -152,6 +152,44 @@ START_TEST(soft_light_samples_on_the_disc)
 }
 END_TEST
 
+/* Jittered samples at known places: cell (i, j) of the grid on [-1, 1]^2
+ * moved by jitter * (u - 0.5, v - 0.5) cells, then Shirley and Chiu's
+ * concentric map (1997), written out here with libm's sin and cos. */
+typedef struct jitter_case {
+    int softness, i, j;
+    double jitter, u, v;
+} jitter_case;
+
+static const jitter_case jitter_cases[] = {
+    {1, 1, 0, 0.5, 0.9, 0.2}, {1, 0, 1, 1.0, 0.0, 0.999}, {3, 2, 3, 1.0, 0.25, 0.75}, {4, 0, 0, 0.3, 0.5, 0.1},
+    {4, 2, 2, 1.0, 0.8, 0.3}, {2, 1, 1, 0.0, 0.99, 0.01}, {5, 5, 1, 0.7, 0.05, 0.95},
+};
+
+START_TEST(soft_light_jittered_samples)
+{
+    const jitter_case *k = &jitter_cases[_i];
+    vec3 centre = vec3_make(1, 2, 10), towards = vec3_make(1, 2, 0), p;
+    double cell = 2.0 / (k->softness + 1), size = 3.0, x, y;
+    double a = -1.0 + cell * (k->i + 0.5 + k->jitter * (k->u - 0.5));
+    double b = -1.0 + cell * (k->j + 0.5 + k->jitter * (k->v - 0.5));
+    light_disc disc;
+    if (a == 0.0 && b == 0.0) {
+        x = y = 0.0; /* the middle of an odd grid, unjittered */
+    } else if (fabs(a) > fabs(b)) {
+        x = a * cos(RL_PI / 4 * b / a);
+        y = a * sin(RL_PI / 4 * b / a);
+    } else {
+        x = b * cos(RL_PI / 2 - RL_PI / 4 * a / b);
+        y = b * sin(RL_PI / 2 - RL_PI / 4 * a / b);
+    }
+    light_disc_facing(&disc, centre, size, k->softness, towards);
+    p = light_disc_sample(&disc, k->i, k->j, k->jitter, k->u, k->v);
+    /* facing straight down (w = -z, helper +x): across = w x helper = -y,
+     * up = w x across = -x, each half the diameter long */
+    ck_assert_vec3_near(p, 1.0 - 0.5 * size * y, 2.0 - 0.5 * size * x, 10.0, 1e-14);
+}
+END_TEST
+
 START_TEST(quarter_sincos_is_accurate)
 {
     int i;
@@ -175,6 +213,7 @@ Suite *suite_lighting(void)
     tcase_add_test(tc, snell_at_known_angles);
     tcase_add_test(tc, fog_at_known_distances);
     tcase_add_test(tc, soft_light_samples_on_the_disc);
+    tcase_add_loop_test(tc, soft_light_jittered_samples, 0, (int)(sizeof jitter_cases / sizeof jitter_cases[0]));
     tcase_add_test(tc, quarter_sincos_is_accurate);
     suite_add_tcase(s, tc);
     return s;
