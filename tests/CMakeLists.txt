@@ -20,8 +20,24 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
   endforeach()
   set(raylab_tools_dir ${PROJECT_BINARY_DIR}/emulated)
 endif()
+# What this build has, for tests whose expectations depend on it.
+set(raylab_built_displays "")
+if(X11_FOUND)
+  list(APPEND raylab_built_displays x11)
+endif()
+if(SDL2_FOUND AND TARGET SDL2::SDL2)
+  list(APPEND raylab_built_displays sdl)
+endif()
+string(REPLACE ";" " " raylab_built_displays "${raylab_built_displays}")
+get_property(raylab_image_have_png GLOBAL PROPERTY RAYLAB_IMAGE_HAVE_PNG)
+set(raylab_built_png 0)
+if(raylab_image_have_png)
+  set(raylab_built_png 1)
+endif()
 set(RAYLAB_TEST_ENV
   "RAYLAB=${raylab_path}"
+  "RAYLAB_BUILT_DISPLAYS=${raylab_built_displays}"
+  "RAYLAB_BUILT_PNG=${raylab_built_png}"
   "RAYLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   "RAYLAB_BUILD_DIR=${PROJECT_BINARY_DIR}"
   "RAYLAB_TOOLS_DIR=${raylab_tools_dir}"

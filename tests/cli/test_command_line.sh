@@ -9,8 +9,18 @@ expect_stdout "usage: raylab -i<scene.rl>"
 expect_status 0 "$RAYLAB" --version
 expect_stdout "raylab "
 expect_status 0 "$RAYLAB" -l
-expect_stdout "0 "
-expect_stdout "null"
+[ "$(wc -l <"$work/out")" = 4 ] || fail "-l printed $(wc -l <"$work/out") lines, expected a title and 3 modes"
+expect_stdout 'Display modes (-d<mode> on the command line, `display <mode>` in globals):'
+expect_stdout "  0 null  no display (the default)"
+# the build says which windows it has (RAYLAB_BUILT_DISPLAYS, from CMake)
+case " ${RAYLAB_BUILT_DISPLAYS-} " in
+*" x11 "*) expect_stdout "  1 x11   a window on the X server named by \$DISPLAY (any key closes it)" ;;
+*) expect_stdout "  1 x11   (not built: install libx11-dev and rebuild)" ;;
+esac
+case " ${RAYLAB_BUILT_DISPLAYS-} " in
+*" sdl "*) expect_stdout "  2 sdl   a window through SDL2 (X11, Wayland, KMS ...; any key closes it)" ;;
+*) expect_stdout "  2 sdl   (not built: install libsdl2-dev and rebuild)" ;;
+esac
 
 # overrides: -w -h change the picture size, -fppm the format
 expect_status 0 "$RAYLAB" -w40 -fppm -oa.ppm -h30 -i"$demo"
@@ -26,6 +36,53 @@ expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -fnone
 # quickscan, trace, recursion, anti-aliasing flags are accepted
 expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -q -r1 -ar2 -at0.1 -aj0.5 -fnone
 expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -t -fnone
+# ... and do what they say. stat KEY FLAGS...: KEY of --stats's JSON.
+stat() {
+  key=$1
+  shift
+  "$RAYLAB" "$@" --stats=stat.json >/dev/null 2>&1 || { fail "raylab $* failed"; return; }
+  sed -n "s/^ *\"$key\": \([0-9][0-9]*\),*\$/\1/p" stat.json
+}
+expect_stat() { # KEY WANT FLAGS...
+  key=$1 want=$2
+  shift 2
+  got=$(stat "$key" "$@")
+  [ "$got" = "$want" ] || fail "$key is '$got' with $*, expected $want"
+}
+# -ar: 16 x 12 pixels, the grid of pixel corners (17 x 13) at level 1; at
+# threshold 3 no corners differ by more (no subdivision), at 0 every square
+# is subdivided to level 2's 2 x 2 (33 x 25 points) or level 4's 8 x 8
+expect_stat camera_rays 192 -i"$demo" -w16 -h12 -fnone -ar0
+expect_stat camera_rays 221 -i"$demo" -w16 -h12 -fnone -ar1
+expect_stat camera_rays 221 -i"$demo" -w16 -h12 -fnone -ar2 -at3
+expect_stat camera_rays 825 -i"$demo" -w16 -h12 -fnone -ar2 -at0
+expect_stat camera_rays 12513 -i"$demo" -w16 -h12 -fnone -ar4 -at0
+# -aj moves the samples: other bytes; the same jitter, the same bytes
+expect_status 0 "$RAYLAB" -i"$demo" -w16 -h12 -ar2 -at0 -aj0 -oj0.ppm
+expect_status 0 "$RAYLAB" -i"$demo" -w16 -h12 -ar2 -at0 -aj1 -oj1.ppm
+expect_status 0 "$RAYLAB" -i"$demo" -w16 -h12 -ar2 -at0 -aj0.05 -oj05.ppm
+expect_status 0 "$RAYLAB" -i"$demo" -w16 -h12 -ar2 -at0 -odefault.ppm
+cmp -s j0.ppm j1.ppm && fail "-aj0 and -aj1 gave the same picture"
+cmp -s j05.ppm default.ppm || fail "-aj0.05 is not the default jitter"
+cmp -s j0.ppm j05.ppm && fail "-aj0 and -aj0.05 gave the same picture"
+# -r, -q and -t on a glass plane before a mirror (cli.stats counts its rays)
+cat >glass.rl <<'EOF'
+Globals: picwidth 4 picheight 3 recdepth 3 :end
+Plane: normal 0 -1 0 offset -5 texture: color 1 1 1 reflect 0.5 0.5 0.5 filter 0.5 0.5 0.5 ior 1 :end :end
+Plane: normal 0 -1 0 offset -8 texture: color 1 1 1 reflect 0.5 0.5 0.5 :end :end
+Light: location 0 -2 0 :end
+Camera: location 0 -10 0 viewpoint 0 0 0 :end
+EOF
+expect_stat reflected_rays 24 -iglass.rl -fnone
+expect_stat reflected_rays 0 -iglass.rl -fnone -r1
+expect_stat refracted_rays 0 -iglass.rl -fnone -r1
+expect_stat reflected_rays 12 -iglass.rl -fnone -r2
+expect_stat refracted_rays 12 -iglass.rl -fnone -r2
+expect_stat shadow_rays 0 -iglass.rl -fnone -q
+expect_stat reflected_rays 0 -iglass.rl -fnone -q
+sed 's/recdepth 3/recdepth 3 quickscan/' glass.rl >quick.rl
+expect_stat shadow_rays 0 -iquick.rl -fnone
+expect_stat shadow_rays 24 -iquick.rl -fnone -t
 
 # errors: status 2, a clear message
 expect_status 2 "$RAYLAB"

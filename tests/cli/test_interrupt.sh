@@ -1,11 +1,19 @@
-# 3.2 and issue 6: ctrl-c keeps exactly the rows finished, as a valid image
-# in every format; -c finishes it byte for byte as an uninterrupted render;
-# a second ctrl-c leaves an earlier image untouched.
+# 3.2: ctrl-c keeps exactly the rows finished, as a valid image in every
+# format; -c finishes it byte for byte as an uninterrupted render; a second
+# ctrl-c leaves an earlier image untouched.
+#   test_interrupt.sh          IFF, TGA and PPM, and real ctrl-c (cli.interrupt)
+#   test_interrupt.sh png      PNG (cli.interrupt_png; skipped when not built)
 . "$(dirname "$0")/lib.sh"
 cd "$work"
 scene="$scenes/doc/4.10-lights.rl"
-formats="iff tga ppm"
-"$RAYLAB" -i"$scene" -opng-probe.png -fpng -w2 -h2 --quiet >/dev/null 2>&1 && formats="$formats png"
+formats=${1:-iff tga ppm}
+if [ "$formats" = png ]; then
+  if [ "${RAYLAB_BUILT_PNG:-0}" != 1 ]; then
+    echo "SKIP: this build has no PNG output (libpng-dev was not found)"
+    exit 77
+  fi
+  expect_status 0 "$RAYLAB" -i"$scene" -opng-probe.png -fpng -w2 -h2 --quiet
+fi
 for f in $formats; do
   expect_status 0 "$RAYLAB" -i"$scene" -ofull.$f -w64 -h48 -ar2 --quiet
   to_ppm full.$f full.ppm || fail "$f: cannot read full.$f back"
@@ -33,8 +41,10 @@ for f in $formats; do
   cmp -s copy.$f full.$f || fail "$f: a refused -c touched the file"
 done
 [ "$(ls -A | grep -c raylab-)" = 0 ] || fail "temporary files left: $(ls -A | grep raylab-)"
+[ $# -gt 0 ] && finish
 
-# A real ctrl-c during a slow render: the rows finished so far are kept.
+# A real ctrl-c during a slow render: the rows finished so far are kept,
+# the same as those rows rendered alone (--rows).
 slow="$scenes/doc/4.10-lights.rl"
 "$RAYLAB" -i"$slow" -oslow.tga -w400 -h300 -ar4 -at0 --progress 2>slow.err &
 pid=$!
@@ -44,8 +54,19 @@ kill -INT $pid
 wait $pid
 status=$?
 [ "$status" = 130 ] || fail "ctrl-c: exit status $status, expected 130"
-grep -q "interrupted: kept [1-9][0-9]* of 300 rows" slow.err || fail "ctrl-c: no 'kept N rows' message: $(tail -c 300 slow.err)"
-to_ppm slow.tga slow.ppm || fail "ctrl-c: slow.tga is not readable"
+kept=$(sed -n 's/.*interrupted: kept \([1-9][0-9]*\) of 300 rows.*/\1/p' slow.err | tail -1)
+if [ -z "$kept" ]; then
+  fail "ctrl-c: no 'kept N rows' message: $(tail -c 300 slow.err)"
+elif ! to_ppm slow.tga slow.ppm; then
+  fail "ctrl-c: slow.tga is not readable"
+else
+  [ "$(sed -n 2p slow.ppm)" = "400 $kept" ] || fail "ctrl-c: slow.tga is $(sed -n 2p slow.ppm), expected 400 $kept"
+  expect_status 0 "$RAYLAB" -i"$slow" -orows.tga -w400 -h300 -ar4 -at0 --rows=0:"$kept" --quiet
+  to_ppm rows.tga rows.ppm || fail "ctrl-c: the first $kept rows alone are not readable"
+  ppm_pixels slow.ppm >slow.raw
+  ppm_pixels rows.ppm >rows.raw
+  [ -s slow.raw ] && cmp -s slow.raw rows.raw || fail "ctrl-c: the $kept kept rows differ from those rows rendered alone"
+fi
 
 # A second ctrl-c exits at once and leaves the earlier image as it was.
 printf 'earlier image\n' >keep.tga

@@ -112,20 +112,37 @@ START_TEST(test_list_text)
 }
 END_TEST
 
-/* The null display opens at any size (nothing is drawn) and never waits. */
+/* The null display opens at any size (nothing is drawn) and never waits:
+ * it is mode 0 at the size asked, and leaves the rows it is shown (inside
+ * the picture or not) and the error record alone. */
 START_TEST(test_null_display_does_nothing)
 {
     static const int sizes[][2] = {{1, 1}, {64, 48}, {65535, 65535}};
-    unsigned char row[3 * 64];
+    unsigned char row[3 * 64], copy[3 * 64];
     rl_error err;
     display *d;
-    memset(row, 200, sizeof row);
+    int i;
+    for (i = 0; i < (int)sizeof row; i++)
+        row[i] = (unsigned char)(i * 7);
+    memcpy(copy, row, sizeof row);
+    memset(&err, 0x5a, sizeof err);
     d = display_open(display_find(0), sizes[_i][0], sizes[_i][1], "scene.rl", &err);
     ck_assert_msg(d != NULL, "null display at %dx%d", sizes[_i][0], sizes[_i][1]);
+    ck_assert_ptr_eq(d->ops, &display_null_ops);
+    ck_assert_int_eq(d->ops->mode, 0);
+    ck_assert_int_eq(d->width, sizes[_i][0]);
+    ck_assert_int_eq(d->height, sizes[_i][1]);
     display_show_row(d, 0, sizes[_i][0] <= 64 ? row : NULL);
     display_show_row(d, -1, row);
+    display_show_row(d, sizes[_i][1], row);
     display_sync(d);
     display_finish(d, 1);
+    ck_assert_msg(memcmp(row, copy, sizeof row) == 0, "the null display changed a row it was shown");
+    {
+        unsigned char untouched[sizeof err];
+        memset(untouched, 0x5a, sizeof untouched);
+        ck_assert_msg(memcmp(&err, untouched, sizeof err) == 0, "the null display wrote an error on success");
+    }
     display_close(d);
 }
 END_TEST

@@ -2,23 +2,19 @@
 # through pngcheck and pngtopnm; interlaced, palette, grey, 16-bit and alpha
 # files made by pnmtopng and convert read by us.
 . "$RAYLAB_SOURCE_DIR/tests/image/image_lib.sh"
-need pnmtopng pngtopnm convert ppmtopgm pgmtoppm
+need pnmtopng pngtopnm convert ppmtopgm pgmtoppm pngcheck
 "$PATTERN" src.ppm 3 2
 if ! "$TOOLS/rl-convert" src.ppm probe.png 2>err.txt; then
     grep -q "libpng-dev" err.txt || fail "PNG refused without saying why: $(cat err.txt)"
     echo "SKIP: this RayLab was built without libpng" >&2
     exit 77
 fi
-have_pngcheck=no
-command -v pngcheck >/dev/null 2>&1 && have_pngcheck=yes
 
 for size in $SIZES; do
     w=${size%x*} h=${size#*x}
     "$PATTERN" src.ppm "$w" "$h" || fail "rl-testpattern $size"
     "$TOOLS/rl-convert" src.ppm ours.png || fail "rl-convert to PNG ($size)"
-    if [ $have_pngcheck = yes ]; then
-        pngcheck -q ours.png >/dev/null || fail "pngcheck: $(pngcheck ours.png)"
-    fi
+    pngcheck -q ours.png >/dev/null || fail "pngcheck: $(pngcheck ours.png)"
     pngtopnm ours.png >netpbm.ppm 2>/dev/null || fail "pngtopnm refused our $size PNG"
     same_bytes src.ppm netpbm.ppm "our PNG $size through pngtopnm"
 
@@ -27,7 +23,10 @@ for size in $SIZES; do
     same_bytes src.ppm back.ppm "interlaced PNG $size"
 
     "$PATTERN" map.ppm "$w" "$h" 16
-    pnmtopng -palette map.ppm >palette.png 2>/dev/null || pnmtopng map.ppm >palette.png 2>/dev/null
+    # pnmtopng writes a palette PNG by itself for 256 colours or fewer; the
+    # IHDR's colour type (byte 25) says it did (3).
+    pnmtopng map.ppm >palette.png 2>/dev/null || fail "pnmtopng ($size, 16 colours)"
+    [ "$(od -An -tu1 -j 25 -N 1 palette.png | tr -d ' ')" = 3 ] || fail "pnmtopng did not write a palette PNG ($size)"
     "$TOOLS/rl-convert" palette.png back.ppm || fail "reading a palette PNG ($size)"
     same_bytes map.ppm back.ppm "palette PNG $size"
 
@@ -54,5 +53,4 @@ for size in $SIZES; do
     "$TOOLS/rl-convert" greyalpha.png back.ppm || fail "reading a grey and alpha PNG ($size)"
     same_bytes grey.ppm back.ppm "grey and alpha PNG $size"
 done
-[ $have_pngcheck = yes ] || echo "note: pngcheck is not installed; only pngtopnm checked our PNGs" >&2
 echo "codecs_png: all sizes pass"
