@@ -7,6 +7,26 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#ifndef RAYLAB_TEST_TRIAL_DIVISOR
+#define RAYLAB_TEST_TRIAL_DIVISOR 1
+#endif
+
+long test_trials(long full, long least)
+{
+    const char *text = getenv("RAYLAB_TEST_TRIAL_DIVISOR");
+    long divisor = RAYLAB_TEST_TRIAL_DIVISOR, scaled;
+    if (text && *text) {
+        char *end;
+        long v = strtol(text, &end, 10);
+        if (*end == '\0' && v >= 1)
+            divisor = v;
+    }
+    scaled = (full + divisor - 1) / divisor;
+    if (least > full)
+        least = full;
+    return scaled < least ? least : scaled;
+}
+
 const char *source_path(const char *relative)
 {
     static char slots[4][4096];

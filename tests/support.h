@@ -21,6 +21,14 @@ void remove_tree(const char *path);
 unsigned char *read_whole_file(const char *path, size_t *size);
 int write_whole_file(const char *path, const void *data, size_t size);
 
+/* How many random trials a property test makes: `full` natively; under an
+ * emulator, where every instruction costs ten or more times as much, full /
+ * RAYLAB_TEST_TRIAL_DIVISOR (the build's, or the environment variable of
+ * that name when it is set), rounded up, and never fewer than `least` (or
+ * `full`, when that is smaller). Tests that count outcomes scale their
+ * bounds with the result. docs/testing.md, "Speed". */
+long test_trials(long full, long least);
+
 /* Deterministic pseudo-random draws for tests: the n-th draw of a seed is
  * a hash of both (SplitMix64's finaliser), so every case is reproducible on
  * its own; no rand(). */

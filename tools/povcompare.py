@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Compares RayLab's pictures with POV-Ray 3.7's on the same scenes
-(docs/comparison.md). Not a test: POV-Ray is an independent renderer with
-its own sampling and rounding, so the comparison is measured, not asserted.
+(docs/comparison.md). POV-Ray is an independent renderer with its own
+sampling and rounding, so the comparison is measured; with --check it is
+also asserted against fixed bounds (the test oracle.povray, docs/testing.md).
 
-    tools/povcompare.py [--build DIR] [--out DIR] [--only silhouettes,shading,patterns]
+    tools/povcompare.py [--build DIR] [--raylab PROGRAM] [--out DIR] [--size WxH]
+                        [--only silhouettes,shading,patterns] [--check]
 
 silhouettes  every scene of scenes/geometry/ with all textures replaced by a
              flat white (ambient 1, no lights) on black: the pixels whose
@@ -14,7 +16,14 @@ shading      scenes/shading/ and scenes/bench/ as written: per scene the share
 patterns     a plane under checker, gradient, circles and rings, against
              POV-Ray's checker, gradient, onion and wood
 
-Both render one ray through each pixel centre (no anti-aliasing), 320 x 240.
+Both render one ray through each pixel centre (no anti-aliasing), 320 x 240
+unless --size says otherwise.
+
+--check prints one line a scene and exits 1 when any is beyond its bound:
+silhouettes may differ only next to an edge (a pixel with a neighbour of
+the other verdict in either picture); shading away from edges may differ by
+at most the level written for the scene in SHADING_BOUNDS, and no fewer
+pixels than written there may be within 3 levels. Patterns are not checked.
 """
 import argparse
 import os
@@ -27,6 +36,24 @@ import bench  # noqa: E402  (read_ppm)
 import rl2pov  # noqa: E402
 
 WIDTH, HEIGHT = 320, 240
+
+# --check's bounds for the shading scenes, measured at 160 x 120 (the test's
+# size) and written here: (the largest difference away from edges, the least
+# share of those pixels within 3 levels, in %). Where the two models agree
+# (docs/comparison.md) the bound is one level of rounding; where they differ
+# by design (coloured filters, area-light sampling) it is what they differ by
+# today, so that any change shows.
+SILHOUETTE_SCENES = ("bounding.rl", "box.rl", "csg-and.rl", "csg-minus.rl", "csg-nested.rl", "csg-or.rl",
+                     "csg-plus.rl", "cylinder-cone.rl", "invert.rl", "plane-disc.rl", "rotations.rl", "sphere.rl",
+                     "transforms.rl", "triangles.rl")
+SHADING_BOUNDS = {
+    "shading/bubble.rl": (127, 29.7),      # coloured filters: measured 127 and 29.8 %
+    "shading/fog.rl": (1, 100.0),
+    "shading/reflection.rl": (1, 100.0),
+    "shading/refraction.rl": (66, 98.5),   # the coloured ball: measured 66 and 98.6 %
+    "shading/shadows.rl": (1, 100.0),
+    "shading/soft.rl": (30, 98.2),         # penumbrae, other samples: measured 30 and 98.3 %
+}
 
 
 def words_without_textures(text):
@@ -67,9 +94,14 @@ def run(command, cwd=None):
 
 class Compare:
     def __init__(self, args):
-        self.raylab = os.path.join(os.path.abspath(args.build), "src", "raylab")
+        self.raylab = args.raylab or os.path.join(os.path.abspath(args.build), "src", "raylab")
         self.out = os.path.abspath(args.out)
+        self.width, self.height = args.size
+        self.failures = []
         os.makedirs(self.out, exist_ok=True)
+
+    def pixels(self):
+        return self.width * self.height
 
     def render_both(self, name, text, scene_dir):
         rl = os.path.join(self.out, name + ".rl")
@@ -77,14 +109,37 @@ class Compare:
             f.write(text)
         ours = os.path.join(self.out, name + "-ours.ppm")
         theirs = os.path.join(self.out, name + "-pov.ppm")
-        run([self.raylab, "-i" + rl, "-o" + ours, "-fppm", "-w%d" % WIDTH, "-h%d" % HEIGHT, "-ar0", "--quiet"],
-            cwd=scene_dir)
+        run([self.raylab, "-i" + rl, "-o" + ours, "-fppm", "-w%d" % self.width, "-h%d" % self.height, "-ar0",
+             "--quiet"], cwd=scene_dir)
         pov = os.path.join(self.out, name + ".pov")
+        translated = rl2pov.Translator(text).translate()
+        # POV-Ray's picture is kept beside its scene: the same scene at the
+        # same size in the same folder is not rendered again.
+        stamp = "// %dx%d\n" % (self.width, self.height) + translated
+        if os.path.exists(theirs) and os.path.exists(pov) and open(pov).read() == stamp:
+            return bench.read_ppm(ours)[2], bench.read_ppm(theirs)[2]
         with open(pov, "w") as f:
-            f.write(rl2pov.Translator(text).translate())
-        run(["povray", "+I" + pov, "+O" + theirs, "+W%d" % WIDTH, "+H%d" % HEIGHT, "+FP", "-D", "+WT1", "-A",
+            f.write(stamp)
+        run(["povray", "+I" + pov, "+O" + theirs, "+W%d" % self.width, "+H%d" % self.height, "+FP", "-D", "+WT1", "-A",
              "File_Gamma=1.0", "-V"], cwd=scene_dir)
         return bench.read_ppm(ours)[2], bench.read_ppm(theirs)[2]
+
+    def neighbours(self, i):
+        """The sample offsets of pixel i's neighbours (and its own), i a sample offset."""
+        x, y = (i // 3) % self.width, (i // 3) // self.width
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                nx, ny = x + dx, y + dy
+                if 0 <= nx < self.width and 0 <= ny < self.height:
+                    yield (ny * self.width + nx) * 3
+
+    def verdicts(self, ours, theirs):
+        """Pixels whose object/background verdict differs: all, and those not next to an edge."""
+        def on_edge(p, i):
+            return any((p[j] > 127) != (p[i] > 127) for j in self.neighbours(i))
+        differ = [i for i in range(0, len(ours), 3) if (ours[i] > 127) != (theirs[i] > 127)]
+        inside = [i for i in differ if not on_edge(ours, i) and not on_edge(theirs, i)]
+        return len(differ), len(inside)
 
     def silhouettes(self):
         lines = ["| scene | pixels whose verdict differs | of all pixels |", "| --- | --- | --- |"]
@@ -97,23 +152,20 @@ class Compare:
                 ours, theirs = self.render_both("flat-" + name[:-3], text, folder)
             except rl2pov.Unsupported as e:
                 lines.append("| %s | not translatable: %s | |" % (name, e))
+                if name in SILHOUETTE_SCENES:
+                    self.failures.append("geometry/%s: not translatable: %s" % (name, e))
                 continue
-            differ = sum(1 for i in range(0, len(ours), 3) if (ours[i] > 127) != (theirs[i] > 127))
-            lines.append("| %s | %d | %.3f %% |" % (name, differ, 100.0 * differ / (WIDTH * HEIGHT)))
+            differ, off_edges = self.verdicts(ours, theirs)
+            lines.append("| %s | %d | %.3f %% |" % (name, differ, 100.0 * differ / self.pixels()))
+            if off_edges:
+                self.failures.append("geometry/%s: %d pixels away from edges differ in silhouette (bound 0)"
+                                     % (name, off_edges))
         return "\n".join(lines)
 
     def agreement(self, ours, theirs):
         """Share of edge-free pixels within 3 levels, largest and mean difference there."""
         def edge(p, i):
-            x, y = (i // 3) % WIDTH, (i // 3) // WIDTH
-            for dy in (-1, 0, 1):
-                for dx in (-1, 0, 1):
-                    nx, ny = x + dx, y + dy
-                    if 0 <= nx < WIDTH and 0 <= ny < HEIGHT:
-                        j = (ny * WIDTH + nx) * 3
-                        if max(abs(p[i + c] - p[j + c]) for c in range(3)) > 24:
-                            return True
-            return False
+            return any(max(abs(p[i + c] - p[j + c]) for c in range(3)) > 24 for j in self.neighbours(i))
         kept = close = 0
         largest = total = 0
         for i in range(0, len(ours), 3):
@@ -126,10 +178,23 @@ class Compare:
             total += d
         return kept, close, largest, total / max(kept, 1)
 
-    def shading(self):
+    def check_shading(self, scene, close_share, largest):
+        bound = SHADING_BOUNDS.get(scene)
+        if bound is None:
+            print("povcompare: %s has no bound in SHADING_BOUNDS: not checked" % scene)
+            return
+        if largest > bound[0]:
+            self.failures.append("%s: a pixel away from edges differs by %d levels (bound %d)" % (scene, largest,
+                                                                                                    bound[0]))
+        if close_share < bound[1]:
+            self.failures.append("%s: %.1f %% of the pixels away from edges are within 3 levels (bound %.1f %%)"
+                                 % (scene, close_share, bound[1]))
+
+    def shading(self, with_bench=True):
         lines = ["| scene | pixels away from edges | within 3 levels | largest difference | mean difference |",
                  "| --- | --- | --- | --- | --- |"]
-        for folder, names in (("shading", None), ("bench", ["spheres", "objects", "soft", "aa"])):
+        folders = (("shading", None), ("bench", ["spheres", "objects", "soft", "aa"]))
+        for folder, names in folders if with_bench else folders[:1]:
             path = os.path.join(TOP, "scenes", folder)
             for name in sorted(os.listdir(path)):
                 if not name.endswith(".rl") or (names and name[:-3] not in names):
@@ -139,10 +204,15 @@ class Compare:
                     ours, theirs = self.render_both("%s-%s" % (folder, name[:-3]), text, path)
                 except rl2pov.Unsupported as e:
                     lines.append("| %s/%s | not translatable: %s | | | |" % (folder, name, e))
+                    if "%s/%s" % (folder, name) in SHADING_BOUNDS:
+                        self.failures.append("%s/%s: not translatable: %s" % (folder, name, e))
                     continue
                 kept, close, largest, mean = self.agreement(ours, theirs)
+                close_share = 100.0 * close / max(kept, 1)
                 lines.append("| %s/%s | %.1f %% | %.1f %% | %d | %.2f |" % (
-                    folder, name, 100.0 * kept / (WIDTH * HEIGHT), 100.0 * close / max(kept, 1), largest, mean))
+                    folder, name, 100.0 * kept / self.pixels(), close_share, largest, mean))
+                if folder == "shading":
+                    self.check_shading("%s/%s" % (folder, name), close_share, largest)
         return "\n".join(lines)
 
     def patterns(self):
@@ -159,21 +229,44 @@ class Compare:
                     "Camera: location 2.5 -6 5 viewpoint 0 0.5 0 :end\n") % (ours_name, ours_name)
             ours, theirs = self.render_both("pattern-" + ours_name, text, self.out)
             kept, close, largest, _ = self.agreement(ours, theirs)
-            lines.append("| %s (%s) | %.1f %% | %.1f %% | %d |" % (ours_name, pov_name, 100.0 * kept / (WIDTH * HEIGHT),
+            lines.append("| %s (%s) | %.1f %% | %.1f %% | %d |" % (ours_name, pov_name, 100.0 * kept / self.pixels(),
                                                                 100.0 * close / max(kept, 1), largest))
         return "\n".join(lines)
+
+
+def size(text):
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError("--size takes WxH, not %r" % text)
+    if not (1 <= w <= 4000 and 1 <= h <= 4000):
+        raise argparse.ArgumentTypeError("--size: each side 1 to 4000, not %r" % text)
+    return w, h
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default=os.path.join(TOP, "build"))
+    parser.add_argument("--raylab", help="the raylab program (default: BUILD/src/raylab)")
     parser.add_argument("--out", default=os.path.join(TOP, "build", "povcompare"))
-    parser.add_argument("--only", default="silhouettes,shading,patterns")
+    parser.add_argument("--size", type=size, default=(WIDTH, HEIGHT))
+    parser.add_argument("--only", default=None)
+    parser.add_argument("--check", action="store_true", help="assert the bounds; exit 1 beyond them")
     args = parser.parse_args()
     compare = Compare(args)
-    for name in args.only.split(","):
-        print("## %s\n\n%s\n" % (name, getattr(compare, name)()), flush=True)
+    parts = (args.only or ("silhouettes,shading" if args.check else "silhouettes,shading,patterns")).split(",")
+    for name in parts:
+        if name not in ("silhouettes", "shading", "patterns"):
+            parser.error("--only: unknown part %r" % name)
+        table = compare.shading(with_bench=not args.check) if name == "shading" else getattr(compare, name)()
+        print("## %s\n\n%s\n" % (name, table), flush=True)
+    if args.check:
+        for failure in compare.failures:
+            print("FAIL: %s" % failure)
+        print("povcompare: %d beyond their bounds" % len(compare.failures))
+        return 1 if compare.failures else 0
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -22,6 +22,4 @@ raylab_add_shell_test(display.x11 test_x11_display.sh 1
 raylab_add_shell_test(display.sdl test_x11_display.sh 2
   ${driver_path} ${x11_send_event_path} "")
 raylab_add_shell_test(display.nodisplay test_no_display.sh ${driver_path})
-set_tests_properties(display.x11 display.sdl display.nodisplay PROPERTIES TIMEOUT 120)
 raylab_add_shell_test(display.raylab_x11 test_raylab_x11.sh ${x11_send_event_path})
-set_tests_properties(display.raylab_x11 PROPERTIES TIMEOUT 120)

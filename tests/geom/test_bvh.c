@@ -144,7 +144,7 @@ static const int brute_counts[] = {1, 2, 3, 10, 100, 1000, 20000};
 
 START_TEST(test_nearest_matches_brute_force)
 {
-    int count = brute_counts[_i], i, j, rays = 2000;
+    int count = brute_counts[_i], i, j, rays = (int)test_trials(2000, 200);
     draw d = {100 + (uint64_t)count, 0};
     bbox *boxes = random_boxes(count, &d);
     bvh tree;
@@ -185,9 +185,9 @@ START_TEST(test_every_reachable_item_is_visited)
     char *visited = malloc(count);
     bvh tree;
     long visits = 0;
-    int i, j;
+    int i, j, rays = (int)test_trials(2000, 200);
     ck_assert_int_eq(bvh_build(&tree, boxes, count, &test_options), 0);
-    for (i = 0; i < 2000; i++) {
+    for (i = 0; i < rays; i++) {
         ray r = random_ray(&d);
         box_search s;
         double entry;
@@ -202,7 +202,7 @@ START_TEST(test_every_reachable_item_is_visited)
             if (ray_enters_box(&r, boxes[j], 0.0, INFINITY, &entry))
                 ck_assert_msg(visited[j], "ray %d meets box %d but the traversal never reached it", i, j);
     }
-    ck_assert_msg(visits < 2000L * count / 10, "%ld visits: the hierarchy culls almost nothing", visits);
+    ck_assert_msg(visits < (long)rays * count / 10, "%ld visits: the hierarchy culls almost nothing", visits);
     bvh_free(&tree);
     free(visited);
     free(boxes);
@@ -366,7 +366,6 @@ Suite *suite_bvh(void)
 {
     Suite *s = suite_create("bvh");
     TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 120);
     tcase_add_loop_test(tc, test_nearest_matches_brute_force, 0, (int)(sizeof brute_counts / sizeof brute_counts[0]));
     tcase_add_test(tc, test_every_reachable_item_is_visited);
     tcase_add_loop_test(tc, test_awkward_inputs_stay_shallow_and_correct, 0,

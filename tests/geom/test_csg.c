@@ -144,6 +144,7 @@ static void check_lines(const object *o, const char *name, int count)
 {
     geom_ctx ctx;
     int i;
+    count = (int)test_trials(count, 200);
     geom_ctx_init(&ctx);
     for (i = 0; i < count; i++) {
         vec3 through = v3(hash_range(i, 1, -3, 3), hash_range(i, 2, -3, 3), hash_range(i, 3, -3, 3));
@@ -348,9 +349,9 @@ static void check_same_crossings(const object *x, const object *y, const char *n
 {
     geom_ctx ctx;
     crossing_list lx = {NULL, 0, 0, 0}, ly = {NULL, 0, 0, 0};
-    int i, k;
+    int i, k, lines = (int)test_trials(3000, 300);
     geom_ctx_init(&ctx);
-    for (i = 0; i < 3000; i++) {
+    for (i = 0; i < lines; i++) {
         ray r = ray_make(v3(hash_range(i, 1, -2, 2), hash_range(i, 2, -2, 2), hash_range(i, 3, -2, 2)),
                          hash_direction(i, 4));
         require(object_crossings(x, &r, &lx, &ctx) == 0, "crossings");
@@ -715,7 +716,6 @@ Suite *suite_csg(void)
     Suite *s = suite_create("csg");
     TCase *tc = tcase_create("csg");
     int pairs = (int)(sizeof pair_cases / sizeof pair_cases[0]);
-    tcase_set_timeout(tc, 60);
     tcase_add_loop_test(tc, test_csg_truth_tables, 0, pairs);
     tcase_add_loop_test(tc, test_csg_inside_grid, 0, pairs);
     tcase_add_test(tc, test_csg_minus_several_cutters);

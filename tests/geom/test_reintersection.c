@@ -16,7 +16,7 @@
 #include "geom/sphere.h"
 #include "quadrics_support.h"
 
-#define SAMPLES_PER_KIND 70000
+#define SAMPLES_PER_KIND test_trials(70000, 2000)
 
 typedef enum solid_class {
     SOLID_CONVEX, /* a bounded convex primitive */
@@ -176,9 +176,9 @@ static void check_spawned(const solid_kind *k, const object *o, vec3 p, vec3 n, 
 static void run_kind(const solid_kind *k, tally *t)
 {
     geom_ctx ctx;
-    uint64_t i;
+    uint64_t i, samples = (uint64_t)SAMPLES_PER_KIND;
     geom_ctx_init(&ctx);
-    for (i = 0; i < SAMPLES_PER_KIND; i++) {
+    for (i = 0; i < samples; i++) {
         made m = {NULL, {NULL}, 0};
         double scale, size, err, arrival;
         xform x = sample_transform(i, &scale);
@@ -259,7 +259,6 @@ Suite *suite_reintersection(void)
 {
     Suite *s = suite_create("reintersection");
     TCase *tc = tcase_create("reintersection");
-    tcase_set_timeout(tc, 120);
     tcase_add_loop_test(tc, test_reintersection, 0, (int)(sizeof kinds / sizeof kinds[0]));
     tcase_add_test(tc, test_error_bound_scales);
     suite_add_tcase(s, tc);

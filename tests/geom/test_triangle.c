@@ -310,7 +310,7 @@ static int hit_second(const edge_pair *e, int order, const ray *r, double *t)
 
 START_TEST(test_shared_edges_are_watertight)
 {
-    const long rays = 1000000;
+    const long rays = test_trials(1000000, 10000);
     draw d = {7, 0};
     long i, tested = 0, both = 0;
     for (i = 0; i < rays; i++) {
@@ -345,8 +345,8 @@ END_TEST
 START_TEST(test_vertex_fans_are_watertight)
 {
     draw d = {11, 0};
-    int i, k;
-    for (i = 0; i < 100000; i++) {
+    int i, k, fans = (int)test_trials(100000, 1000);
+    for (i = 0; i < fans; i++) {
         int n = 4 + (int)(next_unit(&d) * 6);
         vec3 centre = vec3_scale(next_direction(&d), i % 2 ? 1e6 : 1.0);
         vec3 normal = next_direction(&d), side = any_perpendicular(normal, next_direction(&d));
@@ -379,7 +379,6 @@ Suite *suite_triangle(void)
 {
     Suite *s = suite_create("triangle");
     TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 120);
     tcase_add_loop_test(tc, test_unit_triangle_hits, 0, (int)(sizeof unit_cases / sizeof unit_cases[0]));
     tcase_add_test(tc, test_interval_is_open);
     tcase_add_test(tc, test_barycentrics_reproduce_the_point);

@@ -136,10 +136,10 @@ START_TEST(test_closed_sphere_lets_no_ray_through)
     object *list = sphere_mesh(16, 24);
     geom_ctx ctx;
     draw d = {21, 0};
-    int i;
+    int i, rays = (int)test_trials(200000, 2000);
     geom_ctx_init(&ctx);
     ck_assert_int_eq(prepare_quietly(list), 0);
-    for (i = 0; i < 200000; i++) {
+    for (i = 0; i < rays; i++) {
         ray r;
         hit h;
         vec3 corner[3];
@@ -204,7 +204,8 @@ static int nearest_one_by_one(const vec3 *corners, int count, const ray *r, doub
 START_TEST(test_list_matches_triangles_one_by_one)
 {
     const soup_case *sc = &soup_cases[_i];
-    enum { count = 1000, rays = 10000 };
+    enum { count = 1000 };
+    const int rays = (int)test_trials(10000, 500);
     vec3 *corners = malloc(3 * count * sizeof *corners);
     object *list = trianglelist_new();
     xform move = xform_move(vec3_make(1, 2, 3)), turn = xform_rotate(vec3_make(10, 20, 30));
@@ -393,7 +394,6 @@ Suite *suite_trianglelist(void)
 {
     Suite *s = suite_create("trianglelist");
     TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_grid_shares_vertices_within_budget);
     tcase_add_test(tc, test_sphere_shares_vertices_and_drops_pole_slivers);
     tcase_add_test(tc, test_closed_sphere_lets_no_ray_through);

@@ -111,19 +111,20 @@ static double mean_tests_per_ray(int count, int use_hierarchy, int *hits)
 
 START_TEST(test_cost_grows_logarithmically)
 {
-    int hits10, hits1000, hits100000;
+    /* 100000 spheres, or 10000 under an emulator (test_trials) */
+    int largest = (int)test_trials(100000, 10000), hits10, hits1000, hits_largest;
     double t10 = mean_tests_per_ray(10, 1, &hits10);
     double t1000 = mean_tests_per_ray(1000, 1, &hits1000);
-    double t100000 = mean_tests_per_ray(100000, 1, &hits100000);
+    double t_largest = mean_tests_per_ray(largest, 1, &hits_largest);
     /* Measured: 1.02, 1.20 and 1.48 object tests per ray, where a linear
      * search makes 10, 1000 and 100000. */
-    ck_assert_msg(hits10 == 64 && hits1000 == 64 && hits100000 == 64, "rays aimed at spheres missed: %d %d %d", hits10,
-                  hits1000, hits100000);
+    ck_assert_msg(hits10 == 64 && hits1000 == 64 && hits_largest == 64, "rays aimed at spheres missed: %d %d %d",
+                  hits10, hits1000, hits_largest);
     ck_assert_msg(t10 <= 3.0, "10 spheres: %.2f tests per ray", t10);
     ck_assert_msg(t1000 <= 5.0, "1000 spheres: %.2f tests per ray", t1000);
-    ck_assert_msg(t100000 <= 10.0, "100000 spheres: %.2f tests per ray", t100000);
-    ck_assert_msg(t100000 <= 3.0 * t10, "10000x the objects cost %.1fx the tests (%.2f -> %.2f)", t100000 / t10, t10,
-                  t100000);
+    ck_assert_msg(t_largest <= 10.0, "%d spheres: %.2f tests per ray", largest, t_largest);
+    ck_assert_msg(t_largest <= 3.0 * t10, "%dx the objects cost %.1fx the tests (%.2f -> %.2f)", largest / 10,
+                  t_largest / t10, t10, t_largest);
 }
 END_TEST
 
@@ -182,7 +183,7 @@ START_TEST(test_hierarchy_matches_linear_search)
     geom_ctx ctx;
     draw d = {12, 0};
     world_stats stats;
-    int i, hits = 0;
+    int i, hits = 0, rays = (int)test_trials(20000, 1000);
     geom_ctx_init(&ctx);
     prepare(with, 1);
     prepare(without, 0);
@@ -192,7 +193,7 @@ START_TEST(test_hierarchy_matches_linear_search)
     scene_world_stats(without, &stats);
     ck_assert_int_eq(stats.unbounded_objects, without->object_count);
     ck_assert_int_eq(stats.nodes, 0);
-    for (i = 0; i < 20000; i++) {
+    for (i = 0; i < rays; i++) {
         ray r;
         hit a, b;
         int got_a, got_b, index_a, index_b;
@@ -213,7 +214,7 @@ START_TEST(test_hierarchy_matches_linear_search)
                       "ray %d: hierarchy object %d t %.17g part %d, linear object %d t %.17g part %d", i, index_a,
                       a.t, a.part, index_b, b.t, b.part);
     }
-    ck_assert_msg(hits > 5000, "only %d of 20000 rays hit: the test is too weak", hits);
+    ck_assert_msg(hits > rays / 4, "only %d of %d rays hit: the test is too weak", hits, rays);
     geom_ctx_free(&ctx);
     scene_free(with);
     scene_free(without);
@@ -467,7 +468,6 @@ Suite *suite_world(void)
 {
     Suite *s = suite_create("world");
     TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_cost_grows_logarithmically);
     tcase_add_test(tc, test_without_hierarchy_every_object_is_tested);
     tcase_add_test(tc, test_hierarchy_matches_linear_search);

@@ -7,7 +7,7 @@ foreach(line ${golden_lines})
   list(GET words 0 name)
   list(REMOVE_AT words 0)
   add_test(NAME golden.${name} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check.sh ${name} ${words})
-  set_tests_properties(golden.${name} PROPERTIES ENVIRONMENT "${RAYLAB_TEST_ENV}")
+  set_tests_properties(golden.${name} PROPERTIES ENVIRONMENT "${RAYLAB_TEST_ENV}" TIMEOUT ${RAYLAB_TEST_TIMEOUT})
 endforeach()
 # The harness itself: exact by default, tolerances from the list, clusters.
 raylab_add_shell_test(golden.harness test_check.sh)

@@ -513,7 +513,6 @@ Suite *suite_iff(void)
 {
     Suite *s = suite_create("iff");
     TCase *t = tcase_create("iff");
-    tcase_set_timeout(t, 60);
     tcase_add_loop_test(t, test_round_trip, 0, 18);
     tcase_add_test(t, test_exact_bytes);
     tcase_add_test(t, test_odd_body_is_padded);

@@ -152,7 +152,6 @@ Suite *suite_platform(void)
     tcase_add_test(tc, test_temporary_files);
     tcase_add_test(tc, test_no_interrupt_yet);
     tcase_add_test(tc, test_array_sizes_that_wrap_are_refused);
-    tcase_set_timeout(tc, 60);
     suite_add_tcase(s, tc);
     return s;
 }

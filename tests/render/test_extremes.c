@@ -145,7 +145,6 @@ Suite *suite_extremes(void)
     tcase_add_test(tc, unit_scene_is_not_empty);
     tcase_add_loop_test(tc, scene_at_extreme_scales, 0, (int)(sizeof extremes / sizeof extremes[0]));
     tcase_add_test(tc, camera_straight_down);
-    tcase_set_timeout(tc, 120);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -383,7 +383,6 @@ Suite *suite_trace(void)
     tcase_add_test(tc, quickscan_lit_from_the_eye);
     tcase_add_test(tc, deep_recursion_between_mirrors);
     tcase_add_test(tc, recdepth_one_means_no_secondary_rays);
-    tcase_set_timeout(tc, 60);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -20,7 +20,7 @@ static vec3 sample_point(int i, double scale)
 START_TEST(noise_stays_in_range_and_varies)
 {
     double lowest = 1.0, highest = -1.0, squares = 0.0;
-    int i, n = 200000;
+    int i, n = (int)test_trials(200000, 20000);
     for (i = 0; i < n; i++) {
         vec3 p = sample_point(i, 400.0);
         double v = noise3(p);
@@ -73,8 +73,8 @@ END_TEST
 START_TEST(noise_is_continuous)
 {
     static const vec3 steps[] = {{1e-7, 0, 0}, {0, 1e-7, 0}, {0, 0, 1e-7}, {-6e-8, 5e-8, 7e-8}};
-    int i, k;
-    for (i = 0; i < 20000; i++) {
+    int i, k, n = (int)test_trials(20000, 2000);
+    for (i = 0; i < n; i++) {
         vec3 p = sample_point(i, 60.0);
         if (i % 4 == 1)
             p.x = floor(p.x) + 1.0 - 5e-8; /* just below a cell face */
@@ -157,7 +157,7 @@ END_TEST
 START_TEST(turbulence_scales_with_intensity)
 {
     double total = 0.0;
-    int i, n = 5000;
+    int i, n = (int)test_trials(5000, 500);
     for (i = 0; i < n; i++) {
         vec3 p = sample_point(i, 80.0);
         vec3 d1 = vec3_sub(turbulence_displace(p, 1.0), p);
@@ -175,8 +175,8 @@ END_TEST
 /* Turbulence is smooth: close points stay close. */
 START_TEST(turbulence_is_continuous)
 {
-    int i;
-    for (i = 0; i < 5000; i++) {
+    int i, n = (int)test_trials(5000, 500);
+    for (i = 0; i < n; i++) {
         vec3 p = sample_point(i, 30.0), h = vec3_make(1e-7, -1e-7, 1e-7);
         vec3 a = turbulence_displace(p, 0.5), b = turbulence_displace(vec3_add(p, h), 0.5);
         ck_assert_msg(vec3_length(vec3_sub(b, a)) < 1e-4, "turbulence jumps at (%g, %g, %g)", p.x, p.y, p.z);
