@@ -366,6 +366,30 @@ START_TEST(recdepth_one_means_no_secondary_rays)
 }
 END_TEST
 
+/* A child ray is cut off when its weight is below the cutoff (1/1024 by
+ * default) in every channel, not in one: a mirror that reflects only
+ * green or only blue still spawns its ray; a dim grey one does not. */
+START_TEST(weight_cutoff_takes_the_largest_channel)
+{
+    static const char *const mirrors[] = {"0 0.5 0", "0.0005 0.0005 0.5", "0.5 0.0005 0.0005", "0.0005 0.0005 0.0005"};
+    char text[256];
+    int n;
+    for (n = 0; n < 4; n++) {
+        rig r;
+        snprintf(text, sizeof text,
+                 "Plane: texture: color 0 0 0 ambient 0 diffuse 0 phong 0 reflect %s :end :end Light: :end",
+                 mirrors[n]);
+        r = rig_open(text, 8, 8);
+        trace_towards(&r, vec3_make(0, -1, 1), vec3_make(0, 0, 0));
+        ck_assert_msg(r.ctx->stats.reflected_rays == (n < 3 ? 1u : 0u) &&
+                          r.ctx->stats.rays_cut_off == (n < 3 ? 0u : 1u),
+                      "reflect %s: %llu reflected, %llu cut off", mirrors[n], r.ctx->stats.reflected_rays,
+                      r.ctx->stats.rays_cut_off);
+        rig_close(&r);
+    }
+}
+END_TEST
+
 Suite *suite_trace(void)
 {
     Suite *s = suite_create("trace");
@@ -383,6 +407,7 @@ Suite *suite_trace(void)
     tcase_add_test(tc, quickscan_lit_from_the_eye);
     tcase_add_test(tc, deep_recursion_between_mirrors);
     tcase_add_test(tc, recdepth_one_means_no_secondary_rays);
+    tcase_add_test(tc, weight_cutoff_takes_the_largest_channel);
     suite_add_tcase(s, tc);
     return s;
 }
