@@ -124,22 +124,29 @@ class Compare:
              "File_Gamma=1.0", "-V"], cwd=scene_dir)
         return bench.read_ppm(ours)[2], bench.read_ppm(theirs)[2]
 
-    def neighbours(self, i):
-        """The sample offsets of pixel i's neighbours (and its own), i a sample offset."""
-        x, y = (i // 3) % self.width, (i // 3) // self.width
-        for dy in (-1, 0, 1):
-            for dx in (-1, 0, 1):
-                nx, ny = x + dx, y + dy
-                if 0 <= nx < self.width and 0 <= ny < self.height:
-                    yield (ny * self.width + nx) * 3
+    def edge_mask(self, p, differ):
+        """1 for each pixel with a neighbour (of 8) that differs from it by
+        differ(p, i, j); every pair of neighbours is looked at once."""
+        w, h = self.width, self.height
+        mask = bytearray(w * h)
+        for y in range(h):
+            for x in range(w):
+                k = y * w + x
+                for dx, dy in ((1, 0), (-1, 1), (0, 1), (1, 1)):
+                    nx, ny = x + dx, y + dy
+                    if 0 <= nx < w and ny < h and differ(p, 3 * k, 3 * (ny * w + nx)):
+                        mask[k] = mask[ny * w + nx] = 1
+        return mask
 
     def verdicts(self, ours, theirs):
         """Pixels whose object/background verdict differs: all, and those not next to an edge."""
-        def on_edge(p, i):
-            return any((p[j] > 127) != (p[i] > 127) for j in self.neighbours(i))
-        differ = [i for i in range(0, len(ours), 3) if (ours[i] > 127) != (theirs[i] > 127)]
-        inside = [i for i in differ if not on_edge(ours, i) and not on_edge(theirs, i)]
-        return len(differ), len(inside)
+        def other_verdict(p, i, j):
+            return (p[i] > 127) != (p[j] > 127)
+        differ = [i // 3 for i in range(0, len(ours), 3) if (ours[i] > 127) != (theirs[i] > 127)]
+        if not differ:
+            return 0, 0
+        edges_ours, edges_theirs = self.edge_mask(ours, other_verdict), self.edge_mask(theirs, other_verdict)
+        return len(differ), sum(1 for k in differ if not edges_ours[k] and not edges_theirs[k])
 
     def silhouettes(self):
         lines = ["| scene | pixels whose verdict differs | of all pixels |", "| --- | --- | --- |"]
@@ -164,14 +171,16 @@ class Compare:
 
     def agreement(self, ours, theirs):
         """Share of edge-free pixels within 3 levels, largest and mean difference there."""
-        def edge(p, i):
-            return any(max(abs(p[i + c] - p[j + c]) for c in range(3)) > 24 for j in self.neighbours(i))
+        def far_apart(p, i, j):
+            return abs(p[i] - p[j]) > 24 or abs(p[i + 1] - p[j + 1]) > 24 or abs(p[i + 2] - p[j + 2]) > 24
+        edges_ours, edges_theirs = self.edge_mask(ours, far_apart), self.edge_mask(theirs, far_apart)
         kept = close = 0
         largest = total = 0
-        for i in range(0, len(ours), 3):
-            if edge(ours, i) or edge(theirs, i):
+        for k in range(self.width * self.height):
+            if edges_ours[k] or edges_theirs[k]:
                 continue
-            d = max(abs(ours[i + c] - theirs[i + c]) for c in range(3))
+            i = 3 * k
+            d = max(abs(ours[i] - theirs[i]), abs(ours[i + 1] - theirs[i + 1]), abs(ours[i + 2] - theirs[i + 2]))
             kept += 1
             close += d <= 3
             largest = max(largest, d)
