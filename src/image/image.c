@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <limits.h>
+#include <stdarg.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -352,6 +353,16 @@ int image_reader_set_size(image_reader *reader, unsigned long width, unsigned lo
     reader->width = (int)width;
     reader->height = (int)height;
     return 0;
+}
+
+int image_reader_fail(const image_reader *reader, rl_error *err, const char *format, ...)
+{
+    va_list args;
+    err->loc = srcloc_file(reader->source.name);
+    va_start(args, format);
+    vsnprintf(err->message, sizeof err->message, format, args);
+    va_end(args);
+    return -1;
 }
 
 /* The first bytes, for detection; the source is left at the start. */

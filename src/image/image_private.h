@@ -118,6 +118,10 @@ void *image_malloc_row(int width, size_t per_pixel);
  * stores it in the reader. Returns 0, or fills err. */
 int image_reader_set_size(image_reader *reader, unsigned long width, unsigned long height, rl_error *err);
 
+/* Fills err with the reader's file name and the formatted sentence;
+ * returns -1. */
+int image_reader_fail(const image_reader *reader, rl_error *err, const char *format, ...) RL_PRINTF(3, 4);
+
 /* The error every codec gives when an allocation fails. */
 void image_error_out_of_memory(rl_error *err, const char *name, const char *what);
 

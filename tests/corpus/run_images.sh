@@ -1,4 +1,4 @@
-# The bad-image corpus (issue 8): a scene using each file of images/ fails at
+# The bad-image corpus: a scene using each file of images/ fails at
 # the file name's position with "cannot use image 'NAME': WHAT" as
 # images.txt states, status 1, no crash or sanitizer report, no output
 # touched; rl-convert reading the file directly names the file.
@@ -7,10 +7,18 @@ corpus="$RAYLAB_SOURCE_DIR/tests/corpus"
 cd "$work"
 printf 'an earlier picture\n' >out.tga
 cp out.tga out.orig
+# PNG entries need a RayLab built with libpng
+printf 'P6 1 1 255\n\0\0\0' >probe.ppm
+have_png=yes
+"$RAYLAB_TOOLS_DIR/rl-convert" probe.ppm probe.png >/dev/null 2>&1 || have_png=no
 count=0
 tab=$(printf '\t')
 while IFS="$tab" read -r file message; do
   case "$file" in '#'* | '') continue ;; esac
+  case "$have_png:$file" in no:*.png)
+    echo "note: $file skipped: this RayLab was built without libpng"
+    continue ;;
+  esac
   count=$((count + 1))
   cp "$corpus/images/$file" "$file"
   printf 'Sphere: texture: image: %s %s :end :end :end Light: :end\n' "${file##*.}" "$file" >scene.rl

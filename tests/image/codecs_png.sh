@@ -1,8 +1,9 @@
 # Our PNG (when built with libpng) against netpbm's and pngcheck: our files
 # through pngcheck and pngtopnm; interlaced, palette, grey, 16-bit and alpha
-# files made by pnmtopng and convert read by us.
+# files made by pnmtopng and convert read by us; then every colour type at
+# every bit depth PNG allows, read by us exactly as pngtopnm reads it.
 . "$RAYLAB_SOURCE_DIR/tests/image/image_lib.sh"
-need pnmtopng pngtopnm convert ppmtopgm pgmtoppm
+need pnmtopng pngtopnm convert ppmtopgm pgmtoppm pamdepth ppmtoppm
 "$PATTERN" src.ppm 3 2
 if ! "$TOOLS/rl-convert" src.ppm probe.png 2>err.txt; then
     grep -q "libpng-dev" err.txt || fail "PNG refused without saying why: $(cat err.txt)"
@@ -53,6 +54,50 @@ for size in $SIZES; do
         fail "convert to grey and alpha PNG"
     "$TOOLS/rl-convert" greyalpha.png back.ppm || fail "reading a grey and alpha PNG ($size)"
     same_bytes grey.ppm back.ppm "grey and alpha PNG $size"
+done
+# ihdr PNG DEPTH TYPE WHAT: the encoder wrote the bit depth and colour type
+# asked for (IHDR bytes 24 and 25).
+ihdr() {
+    [ "$(od -A n -t u1 -j 24 -N 2 "$1" | tr -s ' ' | sed 's/^ //')" = "$2 $3" ] ||
+        fail "$4: IHDR says depth and colour type $(od -A n -t u1 -j 24 -N 2 "$1"), not $2 $3"
+}
+
+# matrix PNG WHAT: we read it as pngtopnm does (alpha ignored), as 8-bit P6.
+matrix() {
+    pngtopnm "$1" 2>/dev/null | pamdepth 255 2>/dev/null | ppmtoppm >ref.ppm 2>/dev/null || fail "pngtopnm refused $2"
+    "$TOOLS/rl-convert" "$1" back.ppm || fail "reading $2"
+    same_bytes ref.ppm back.ppm "$2 (ours against pngtopnm)"
+}
+
+# Every colour type and bit depth of the PNG specification (11.2.2).
+for size in 1x1 17x4 129x3; do
+    w=${size%x*} h=${size#*x}
+    "$PATTERN" src.ppm "$w" "$h" || fail "rl-testpattern $size"
+    for spec in "0 1" "0 2" "0 4" "0 8" "0 16" "2 8" "2 16" "3 8" "4 8" "4 16" "6 8" "6 16"; do
+        type=${spec% *} depth=${spec#* } extra=""
+        case $type in 0 | 4) extra="-colorspace Gray" ;; esac
+        case $type in 4 | 6) extra="$extra -alpha set -channel A -evaluate set 50% +channel" ;; esac
+        picture=src.ppm
+        if [ "$type" = 3 ]; then
+            "$PATTERN" map.ppm "$w" "$h" 16 && picture=map.ppm
+        fi
+        # shellcheck disable=SC2086
+        convert "$picture" $extra -define png:bit-depth="$depth" -define png:color-type="$type" m.png ||
+            fail "convert to colour type $type, depth $depth ($size)"
+        # ImageMagick stores a picture of one grey level at a lower depth
+        [ "$size" = 1x1 ] || ihdr m.png "$depth" "$type" "convert colour type $type depth $depth $size"
+        matrix m.png "colour type $type, depth $depth, $size"
+        [ "$type" = 3 ] && same_bytes map.ppm back.ppm "palette PNG depth $depth $size"
+    done
+    # Palettes of 2, 4 and 16 colours: pnmtopng stores them at depths 1, 2, 4.
+    for colours in 2 4 16; do
+        "$PATTERN" map.ppm "$w" "$h" "$colours"
+        pnmtopng map.ppm >m.png 2>/dev/null || fail "pnmtopng ($colours colours)"
+        case $colours in 2) depth=1 ;; 4) depth=2 ;; *) depth=4 ;; esac
+        [ "$size" = 1x1 ] || ihdr m.png "$depth" 3 "pnmtopng $colours colours $size"
+        matrix m.png "palette of $colours colours, $size"
+        same_bytes map.ppm back.ppm "palette PNG of $colours colours $size"
+    done
 done
 [ $have_pngcheck = yes ] || echo "note: pngcheck is not installed; only pngtopnm checked our PNGs" >&2
 echo "codecs_png: all sizes pass"

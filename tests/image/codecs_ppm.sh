@@ -1,8 +1,24 @@
 # Our PPM against netpbm's and ImageMagick's: our files (also shortened
 # ones, with the padded height) through pnmtopng / pngtopnm and convert;
-# 16-bit and small-maxval files made by pamdepth read by us.
+# 16-bit and small-maxval files made by pamdepth read by us; every netpbm
+# kind (PBM, PGM, PPM; plain and raw; maxval up to 65535) made by netpbm and
+# ImageMagick read by us exactly as netpbm reads it.
 . "$RAYLAB_SOURCE_DIR/tests/image/image_lib.sh"
-need pnmtopng pngtopnm pamdepth convert
+need pnmtopng pngtopnm pamdepth convert ppmtopgm pamditherbw pamtopnm pnmtoplainpnm ppmtoppm
+
+# check FILE WHAT [SOURCE]: we read FILE as netpbm does (as 8-bit P6), and
+# as the picture it was made from when given.
+check() {
+    pamdepth 255 "$1" 2>/dev/null | ppmtoppm >ref.ppm 2>/dev/null || fail "netpbm refused $1 ($2)"
+    "$TOOLS/rl-convert" "$1" back.ppm || fail "reading $2"
+    same_bytes ref.ppm back.ppm "$2 (ours against netpbm)"
+    [ $# -lt 3 ] || same_bytes "$3" back.ppm "$2 (against its source)"
+}
+
+# magic FILE WANT WHAT: the file is of the netpbm kind asked for.
+magic() {
+    [ "$(head -c 2 "$1")" = "$2" ] || fail "$3: $1 starts with $(head -c 2 "$1"), not $2"
+}
 
 for size in $SIZES; do
     w=${size%x*} h=${size#*x}
@@ -24,5 +40,29 @@ for size in $SIZES; do
     pamdepth 255 small.ppm >small-netpbm.ppm 2>/dev/null || fail "pamdepth 255 ($size)"
     "$TOOLS/rl-convert" small.ppm small-ours.ppm || fail "reading a maxval 15 PPM ($size)"
     same_bytes small-netpbm.ppm small-ours.ppm "maxval 15 PPM $size"
+
+    # The other kinds: PGM and PBM, plain and raw, 8- and 16-bit.
+    ppmtopgm src.ppm >grey.pgm && magic grey.pgm P5 ppmtopgm
+    ppmtoppm <grey.pgm >grey.ppm 2>/dev/null
+    check grey.pgm "PGM $size" grey.ppm
+    pnmtoplainpnm grey.pgm >plain.pgm 2>/dev/null && magic plain.pgm P2 pnmtoplainpnm
+    check plain.pgm "plain PGM $size" grey.ppm
+    pamdepth 65535 grey.pgm >deep.pgm 2>/dev/null && check deep.pgm "16-bit PGM $size" grey.ppm
+    pamdepth 1000 grey.pgm | pnmtoplainpnm >plain1000.pgm 2>/dev/null && check plain1000.pgm "plain PGM maxval 1000 $size"
+    pamdepth 3 grey.pgm >small.pgm 2>/dev/null && check small.pgm "PGM maxval 3 $size"
+    pnmtoplainpnm src.ppm >plain.ppm 2>/dev/null && magic plain.ppm P3 pnmtoplainpnm
+    check plain.ppm "plain PPM $size" src.ppm
+    pamdepth 65535 src.ppm | pnmtoplainpnm >plain-deep.ppm 2>/dev/null && check plain-deep.ppm "plain 16-bit PPM $size" src.ppm
+    pamditherbw grey.pgm | pamtopnm >bits.pbm 2>/dev/null && magic bits.pbm P4 pamditherbw
+    check bits.pbm "PBM $size"
+    pnmtoplainpnm bits.pbm >plain.pbm 2>/dev/null && magic plain.pbm P1 pnmtoplainpnm
+    check plain.pbm "plain PBM $size"
+    # ImageMagick's plain files (-compress none) and its PBM and PGM.
+    for kind in "ppm:-compress none" "pgm:" "pgm:-compress none" "pbm:" "pbm:-compress none" "pgm:-depth 16"; do
+        ext=${kind%%:*}
+        # shellcheck disable=SC2086
+        convert src.ppm ${kind#*:} "$ext:magick.$ext" || fail "convert to $kind ($size)"
+        check "magick.$ext" "ImageMagick $kind $size"
+    done
 done
 echo "codecs_ppm: all sizes pass"

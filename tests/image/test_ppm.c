@@ -1,6 +1,7 @@
-/* PPM P6 (src/image/ppm.c): the exact header, the padded height after an
- * interrupted render, header syntax (comments, whitespace), maxval scaling
- * for 1- and 2-byte samples, and every refusal. */
+/* Netpbm (src/image/ppm.c): the exact P6 header, the padded height after
+ * an interrupted render, header syntax (comments, whitespace), maxval
+ * scaling for 1- and 2-byte samples, PBM and PGM, plain and raw, and
+ * every refusal. */
 #include <check.h>
 #include <stdlib.h>
 #include <string.h>
@@ -145,12 +146,25 @@ typedef struct refusal_case {
 } refusal_case;
 
 static const refusal_case refusal_cases[] = {
-    {"plain PPM", "P3 1 1 255 1 2 3", "this is a netpbm P3 file; RayLab reads only binary colour PPM (P6)"},
-    {"PGM", "P5 1 1 255 x", "this is a netpbm P5 file"},
-    {"PBM", "P4 8 1 \x01", "this is a netpbm P4 file"},
-    {"PAM", "P7\nWIDTH 1\n", "this is a netpbm P7 file"},
-    {"not PPM", "P9 1 1 255 abc", "not a PPM file (it does not start with P6)"},
-    {"empty", "", "not a PPM file (it does not start with P6)"},
+    {"PAM", "P7\nWIDTH 1\n", "this is a netpbm PAM (P7) file; RayLab reads PBM, PGM and PPM (P1 to P6)"},
+    {"plain PGM, a letter", "P2 2 1 255\n1 x", "the plain PGM data is damaged: row 1 holds 'x' where a number should be"},
+    {"plain PPM, glued", "P3 1 1 255\n1 2 3x", "the plain PPM data is damaged: row 1 holds 'x' right after a number"},
+    {"plain PBM, a 2", "P1 2 1 0 2", "the plain PBM data is damaged: row 1 holds '2' where 0 or 1 should be"},
+    {"plain PGM, too little text", "P2 2 2 255\n1 2 3 ",
+     "the file is truncated: a 2x2 plain PGM image needs at least 7 bytes of pixel text, the file holds 6"},
+    {"plain PGM, a sample missing", "P2 2 2 255\n1 2 3       ",
+     "the file is truncated: it ends in row 2 of the 2 of the plain PGM image"},
+    {"plain PBM, huge", "P1 65535 65535\n0",
+     "the file is truncated: a 65535x65535 plain PBM image needs at least 4294836225 bytes of pixel text, the file "
+     "holds 1"},
+    {"raw PBM, short", "P4 10 2\n\x01\x02\x03",
+     "the file is truncated: a 10x2 PBM image needs 4 bytes of pixels, the file holds 3 (enough for 1 of the 2 rows)"},
+    {"raw PGM, short 16-bit", "P5 2 1 300\n\x01\x02\x03",
+     "the file is truncated: a 2x1 PGM image needs 4 bytes of pixels, the file holds 3"},
+    {"PGM maxval 0", "P5 1 1 0\n\x01", "the PGM maxval is 0; it must be 1 to 65535"},
+    {"PBM header", "P4 8", "the PBM header is damaged: no whitespace after the width"},
+    {"not netpbm", "P9 1 1 255 abc", "not a netpbm file (it does not start with P1 to P6: PBM, PGM or PPM)"},
+    {"empty", "", "not a netpbm file (it does not start with P1 to P6: PBM, PGM or PPM)"},
     {"header only", "P6", "the file ends inside the PPM header, before the width"},
     {"no height", "P6 3 ", "the file ends inside the PPM header, before the height"},
     {"letters", "P6 3 x 255\nabc", "the PPM header is damaged: the height is not a number"},
@@ -181,6 +195,71 @@ START_TEST(test_refusals)
 }
 END_TEST
 
+/* ---- the other kinds: PBM, PGM, plain and raw ---- */
+
+typedef struct kind_case {
+    const char *name;
+    const char *file;
+    size_t size; /* 0: strlen(file) */
+    int width, height;
+    unsigned char expected[18];
+} kind_case;
+
+static const kind_case kind_cases[] = {
+    {"plain PBM", "P1\n3 2\n0 1 0\n1 1 0\n", 0, 3, 2,
+     {255, 255, 255, 0, 0, 0, 255, 255, 255, 0, 0, 0, 0, 0, 0, 255, 255, 255}},
+    {"plain PBM without separators", "P1 3 2 010110", 0, 3, 2,
+     {255, 255, 255, 0, 0, 0, 255, 255, 255, 0, 0, 0, 0, 0, 0, 255, 255, 255}},
+    {"plain PBM with comments", "P1 3 2\n01# one\n0 1#\n10", 0, 3, 2,
+     {255, 255, 255, 0, 0, 0, 255, 255, 255, 0, 0, 0, 0, 0, 0, 255, 255, 255}},
+    {"plain PGM, maxval 15", "P2 3 1 15\n0 15 8\n", 0, 3, 1, {0, 0, 0, 255, 255, 255, 136, 136, 136}},
+    {"plain PGM, maxval 65535, no final newline", "P2 2 1 65535 257 65535", 0, 2, 1, {1, 1, 1, 255, 255, 255}},
+    {"plain PGM, above maxval", "P2 2 1 10 11 99999999999999", 0, 2, 1, {255, 255, 255, 255, 255, 255}},
+    {"plain PPM", "P3 2 1 255\n1 2 3\t4 5 6\r\n", 0, 2, 1, {1, 2, 3, 4, 5, 6}},
+    {"plain PPM, maxval 100, comment after a number", "P3 2 1 100\n1 2#x\n50 99 100 0", 0, 2, 1,
+     {3, 5, 128, 252, 255, 0}},
+    {"raw PGM", "P5 3 1 255\n\x00\x80\xff", 14, 3, 1, {0, 0, 0, 128, 128, 128, 255, 255, 255}},
+    {"raw PGM, maxval 1000", "P5 2 1 1000\n\x01\xf4\x03\xe8", 16, 2, 1, {128, 128, 128, 255, 255, 255}},
+    {"raw PGM, maxval 3", "P5 3 1 3\n\x01\x02\x03", 12, 3, 1, {85, 85, 85, 170, 170, 170, 255, 255, 255}},
+};
+
+START_TEST(test_kinds)
+{
+    const kind_case *c = &kind_cases[_i];
+    size_t size = c->size ? c->size : strlen(c->file);
+    size_t compared = (size_t)c->width * 3 * (size_t)c->height;
+    raster r;
+    rl_error err;
+    ck_assert_msg(image_read_memory((const unsigned char *)c->file, size, IMAGE_FORMAT_AUTO, "kind.pnm", &r, &err) == 0,
+                  "%s: %s", c->name, err.message);
+    ck_assert_msg(r.width == c->width && r.height == c->height, "%s: %dx%d", c->name, r.width, r.height);
+    ck_assert_msg(memcmp(r.pixels, c->expected, compared) == 0, "%s: pixels differ (first %u %u %u)", c->name,
+                  r.pixels[0], r.pixels[1], r.pixels[2]);
+    raster_free(&r);
+}
+END_TEST
+
+/* PBM rows are padded to whole bytes: a 10x2 file, every pixel checked. */
+START_TEST(test_raw_pbm_rows)
+{
+    static const unsigned char file[] = "P4 10 2\n\xa5\xff\x00\x40";
+    static const int black[2][10] = {{1, 0, 1, 0, 0, 1, 0, 1, 1, 1}, {0, 0, 0, 0, 0, 0, 0, 0, 0, 1}};
+    raster r;
+    rl_error err;
+    int x, y;
+    ck_assert_int_eq(image_read_memory(file, sizeof file - 1, IMAGE_FORMAT_PPM, "bits.pbm", &r, &err), 0);
+    ck_assert_int_eq(r.width, 10);
+    ck_assert_int_eq(r.height, 2);
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < 10; x++) {
+            const unsigned char *p = r.pixels + ((size_t)y * 10 + (size_t)x) * 3;
+            unsigned want = black[y][x] ? 0 : 255;
+            ck_assert_msg(p[0] == want && p[1] == want && p[2] == want, "pixel (%d, %d) is %u", x, y, p[0]);
+        }
+    raster_free(&r);
+}
+END_TEST
+
 /* netpbm streams may hold several images: bytes after the first are left. */
 START_TEST(test_trailing_data)
 {
@@ -206,6 +285,8 @@ Suite *suite_ppm(void)
     tcase_add_test(t, test_every_prefix_fails);
     tcase_add_loop_test(t, test_headers, 0, (int)(sizeof header_cases / sizeof header_cases[0]));
     tcase_add_loop_test(t, test_refusals, 0, (int)(sizeof refusal_cases / sizeof refusal_cases[0]));
+    tcase_add_loop_test(t, test_kinds, 0, (int)(sizeof kind_cases / sizeof kind_cases[0]));
+    tcase_add_test(t, test_raw_pbm_rows);
     tcase_add_test(t, test_trailing_data);
     suite_add_tcase(s, t);
     return s;
