@@ -31,6 +31,8 @@ static int convert(const char *in_path, const char *out_path, const char *format
     }
     writer = image_writer_begin_named(format, image_sink_file(out.file), image_reader_width(reader),
                                       image_reader_height(reader), out_path, err);
+    if (writer)
+        image_writer_set_srgb(writer, image_reader_srgb(reader));
     status = writer ? tool_copy_rows(reader, writer, err) : -1;
     if (writer && status == 0)
         status = image_writer_end(writer, image_reader_height(reader), err);

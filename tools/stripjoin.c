@@ -20,6 +20,7 @@ typedef struct strip_plan {
     int width;
     long height; /* all strips */
     image_format format;
+    int srgb; /* every strip is tagged sRGB (PNG under --gamma=srgb) */
 } strip_plan;
 
 /* Reads every strip's header: same width, same format. */
@@ -34,7 +35,9 @@ static int plan_strips(char **strips, int count, strip_plan *plan, rl_error *err
             plan->width = image_reader_width(reader);
             plan->format = image_reader_format(reader);
             plan->height = 0;
+            plan->srgb = 1;
         }
+        plan->srgb = plan->srgb && image_reader_srgb(reader);
         mismatch = 1;
         if (image_reader_width(reader) != plan->width) {
             rl_error_set(err, srcloc_file(strips[i]), "this strip is %d pixels wide but %s is %d: strips must "
@@ -84,6 +87,8 @@ static int join(const char *out_path, char **strips, int count, rl_error *err)
         return -1;
     writer = image_writer_begin_named(format, image_sink_file(out.file), plan.width, (int)plan.height, out_path,
                                       err);
+    if (writer)
+        image_writer_set_srgb(writer, plan.srgb);
     status = writer ? copy_strips(strips, count, writer, err) : -1;
     if (writer && status == 0)
         status = image_writer_end(writer, (int)plan.height, err);

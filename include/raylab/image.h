@@ -84,6 +84,10 @@ image_writer *image_writer_begin(image_format format, image_sink sink, int width
  * path; NULL prints as "raylab"). name must outlive the writer. */
 image_writer *image_writer_begin_named(image_format format, image_sink sink, int width, int height, const char *name,
                                        rl_error *err);
+/* Says that the rows are sRGB-encoded (--gamma=srgb): PNG then carries an
+ * sRGB chunk (with the gAMA and cHRM that go with it); the other formats
+ * have no such tag. Untagged (0) by default. */
+void image_writer_set_srgb(image_writer *writer, int srgb);
 /* One row of width * 3 bytes; rows arrive top first. */
 int image_writer_write_row(image_writer *writer, const unsigned char *rgb, rl_error *err);
 /* Completes the file so that it holds exactly rows_written rows (which
@@ -116,6 +120,9 @@ image_reader *image_reader_open_memory(const unsigned char *data, size_t size, i
 int image_reader_width(const image_reader *reader);
 int image_reader_height(const image_reader *reader);
 image_format image_reader_format(const image_reader *reader);
+/* Whether the file says its values are sRGB-encoded (a PNG's sRGB chunk,
+ * as RayLab writes under --gamma=srgb); the tools keep the tag. */
+int image_reader_srgb(const image_reader *reader);
 /* The next row, top first, as width * 3 bytes. Returns 0 on success. */
 int image_reader_read_row(image_reader *reader, unsigned char *rgb, rl_error *err);
 void image_reader_close(image_reader *reader);

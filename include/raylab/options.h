@@ -43,6 +43,7 @@ typedef struct options {
     int interrupt_after;          /* --interrupt-after=N: raise SIGINT after N rows (a test hook) */
     int has_weight_cutoff;
     double weight_cutoff;         /* --weight-cutoff=W (benchmarks; docs/shading.md) */
+    int has_gamma, srgb;          /* --gamma=srgb (1) or --gamma=linear (0) */
 } options;
 
 /* Returns 0, or -1 with a one-line message (no "error:" prefix). */

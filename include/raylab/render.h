@@ -25,6 +25,7 @@ typedef struct render_settings {
     double fog_distance; /* 4.12.12: <= 0 disables fog */
     rgb fog_color;       /* 4.12.13 */
     double weight_cutoff;
+    int srgb;            /* --gamma=srgb: written values are sRGB-encoded (docs/images.md) */
 } render_settings;
 
 /* The scene's globals as settings (the command line may then override). */

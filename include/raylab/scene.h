@@ -90,6 +90,7 @@ typedef struct globals {
     rgb backgroundcolor;     /* 4.12.11: black */
     double fogdistance;      /* 4.12.12: 0, no fog */
     rgb fogcolor;            /* 4.12.13: 0.8 0.8 0.8 */
+    int srgb;                /* extension: gamma srgb (1) or linear (0, the default) */
     unsigned given;          /* GIVEN_* bits */
     srcloc format_loc;       /* where `format` was written, for later errors */
     srcloc display_loc;      /* where `display` was written */
@@ -147,5 +148,8 @@ const char *scene_keep_string(scene *s, const char *text);
 /* Loads an image file once per (path, format); later calls share it.
  * Relative paths are tried as given, then beside the scene file. */
 const raster *scene_load_image(scene *s, const char *path, image_format format, srcloc loc, rl_error *err);
+/* Every image map of the scene takes its texels as sRGB-encoded (decoded
+ * to linear before use, --gamma=srgb) or, srgb 0, as linear values. */
+void scene_set_image_maps_srgb(scene *s, int srgb);
 
 #endif

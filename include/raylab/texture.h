@@ -128,6 +128,7 @@ typedef struct image_map {
     int interpolate; /* 4.4.11.6, default off */
     warp warp;       /* the image section's own transforms */
     srcloc loc;
+    int srgb;        /* the texels are sRGB-encoded (--gamma=srgb): decoded to linear */
 } image_map;
 
 /* The image colour at a point in the image's space. Returns 0 (and leaves

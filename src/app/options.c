@@ -200,6 +200,13 @@ static int switch_argument(options *o, const char *arg, char *message, size_t si
         if (o->stats_file || arg[8] == '\0')
             return fail(message, size, arg[8] ? "--stats=FILE is given more than once" : "--stats= needs a file name");
         o->stats_file = arg + 8;
+    } else if (strncmp(arg, "--gamma=", 8) == 0) {
+        if (o->has_gamma)
+            return fail(message, size, "--gamma is given more than once");
+        if (strcmp(arg + 8, "srgb") != 0 && strcmp(arg + 8, "linear") != 0)
+            return fail(message, size, "--gamma takes srgb or linear, not '%s'", arg + 8);
+        o->has_gamma = 1;
+        o->srgb = arg[8] == 's';
     } else if (strcmp(arg, "--stats") == 0) {
         o->print_stats = 1;
     } else if (strcmp(arg, "--progress") == 0 || strcmp(arg, "--quiet") == 0) {
@@ -265,7 +272,9 @@ void options_print_help(FILE *out)
           "  -t           full trace (the default)\n"
           "  -l           list the display modes and exit\n"
           "  -c           continue an interrupted render into the same output\n"
-          "  --rows=A:B   render only rows A to B-1 into a strip image (tools/rl-join joins strips)\n"
+          "  --rows=A:B   render only rows A to B-1 into a strip image (rl-join joins strips)\n"
+          "  --gamma=srgb write sRGB-encoded values and read image maps as sRGB;\n"
+          "               --gamma=linear (the default) writes the values as they are\n"
           "  --stats      print statistics at the end; --stats=FILE writes them as JSON\n"
           "  --progress   show progress even when stderr is not a terminal; --quiet: never\n"
           "  --no-wait    do not wait for a key at the end when a display is open\n"

@@ -54,6 +54,9 @@ static void apply_overrides(job *j)
         rs->quickscan = o->quickscan;
     if (o->has_weight_cutoff)
         rs->weight_cutoff = o->weight_cutoff;
+    if (o->has_gamma)
+        rs->srgb = o->srgb;
+    scene_set_image_maps_srgb(j->scene, rs->srgb);
     j->display_mode = o->has_display ? o->display : j->scene->globals.display;
 }
 
@@ -289,6 +292,7 @@ static int run_job(job *j, rl_error *err)
                         err) != 0)
             goto failed;
         st.has_output = 1;
+        image_writer_set_srgb(st.out.writer, j->settings.srgb);
         platform_interrupt_set_temp(st.out.temp);
         if (j->opts->resume && resume_rows(&st, err, &complete) != 0)
             goto failed;

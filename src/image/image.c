@@ -251,6 +251,8 @@ image_writer *image_writer_begin(image_format format, image_sink sink, int width
     return image_writer_begin_named(format, sink, width, height, NULL, err);
 }
 
+void image_writer_set_srgb(image_writer *writer, int srgb) { writer->srgb = srgb; }
+
 int image_writer_write_row(image_writer *writer, const unsigned char *rgb, rl_error *err)
 {
     if (writer->rows_received >= writer->height) {
@@ -458,6 +460,8 @@ int image_reader_width(const image_reader *reader) { return reader->width; }
 int image_reader_height(const image_reader *reader) { return reader->height; }
 
 image_format image_reader_format(const image_reader *reader) { return reader->codec->format; }
+
+int image_reader_srgb(const image_reader *reader) { return reader->srgb; }
 
 int image_reader_read_row(image_reader *reader, unsigned char *rgb, rl_error *err)
 {

@@ -60,6 +60,7 @@ struct image_writer {
     const char *name; /* for messages; may be NULL */
     int width, height;
     int rows_received;
+    int srgb; /* image_writer_set_srgb */
 };
 
 struct image_reader {
@@ -67,6 +68,7 @@ struct image_reader {
     image_source source;
     int width, height;
     int rows_read;
+    int srgb; /* the file says its values are sRGB-encoded (PNG's sRGB chunk) */
 };
 
 /* Writes to the sink; on failure fills err with "cannot write ..." and the

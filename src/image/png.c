@@ -1,5 +1,6 @@
 /* PNG through libpng, when the build found it (RAYLAB_HAVE_PNG). 8-bit RGB,
- * no gamma chunk, not interlaced.
+ * not interlaced, no gamma chunk, or an sRGB chunk (with gAMA and cHRM)
+ * when the writer is told the rows are sRGB-encoded (--gamma=srgb).
  *
  * libpng writes the height in IHDR before any pixel and cannot patch it, so
  * the writer spools the raw rows to tmpfile() and encodes them at end(),
@@ -109,6 +110,10 @@ static void png_encode_rows(png_writer *writer, int rows)
     png_set_user_limits(writer->png, PNG_UINT_31_MAX, PNG_UINT_31_MAX);
     png_set_IHDR(writer->png, writer->info, (png_uint_32)writer->base.width, (png_uint_32)rows, 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    /* PNG 1.2 section 4.2.2.5: an sRGB chunk, with the gAMA and cHRM a
+     * reader without sRGB support should use instead. */
+    if (writer->base.srgb)
+        png_set_sRGB_gAMA_and_cHRM(writer->png, writer->info, PNG_sRGB_INTENT_PERCEPTUAL);
     png_write_info(writer->png, writer->info);
     for (y = 0; y < rows; y++) {
         if (fread(writer->row, 1, size, writer->spool) != size)
@@ -301,6 +306,7 @@ static void png_open_rows(png_reader *reader, rl_error *err)
         reader->problem.reported = 1;
         png_longjmp(reader->png, 1);
     }
+    reader->base.srgb = png_get_valid(reader->png, reader->info, PNG_INFO_sRGB) != 0;
     png_request_rgb8(reader);
     passes = png_set_interlace_handling(reader->png);
     png_read_update_info(reader->png, reader->info);

@@ -301,7 +301,7 @@ const char *parse_file_name(parser *p, const char *what)
 static const char *const globals_words[] = {"picwidth",  "picheight",      "format",      "recdepth",
                                             "display",   "antialiasrec",   "antialiasthreshold",
                                             "antialiasjitter", "quickscan", "trace",      "rendermethod",
-                                            "backgroundcolor", "fogdistance", "fogcolor", NULL};
+                                            "backgroundcolor", "fogdistance", "fogcolor", "gamma", NULL};
 static const keyword_list globals_keywords = {"Globals", globals_words};
 
 enum {
@@ -318,7 +318,8 @@ enum {
     G_RENDERMETHOD,
     G_BACKGROUNDCOLOR,
     G_FOGDISTANCE,
-    G_FOGCOLOR
+    G_FOGCOLOR,
+    G_GAMMA
 };
 
 /* The largest picture side the parser accepts; formats may store less. */
@@ -353,6 +354,24 @@ static void parse_rendermethod(parser *p, globals *g)
         g->quickscan = 0;
     else
         parse_error(p, p->tok.loc, "unknown render method '%s': expected quickscan, quick or trace", found);
+}
+
+/* Extension (docs/images.md): `gamma srgb` encodes the written values
+ * with the sRGB curve and decodes image maps; `gamma linear` (the
+ * default) writes them as they are. */
+static const char *const gamma_words[] = {"linear", "srgb", NULL};
+static const keyword_list gamma_keywords = {"gamma", gamma_words};
+
+static void parse_gamma(parser *p, globals *g)
+{
+    int which = parse_keyword_index(p, &gamma_keywords);
+    if (which < 0) {
+        char found[80];
+        token_quote(&p->tok, found, sizeof found);
+        parse_error(p, p->tok.loc, "unknown gamma '%s': expected linear or srgb", found);
+    }
+    g->srgb = which == 1;
+    parse_next(p);
 }
 
 static void global_item(parser *p, globals *g, int which)
@@ -412,9 +431,12 @@ static void global_item(parser *p, globals *g, int which)
         g->fogdistance = parse_number(p, "fogdistance");
         g->given |= GIVEN_FOGDISTANCE;
         break;
-    default:
+    case G_FOGCOLOR:
         g->fogcolor = parse_color(p, "fogcolor");
         g->given |= GIVEN_FOGCOLOR;
+        break;
+    default:
+        parse_gamma(p, g);
         break;
     }
 }

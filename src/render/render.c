@@ -17,6 +17,7 @@
 
 #include "render/render_internal.h"
 #include "render/rng.h"
+#include "shade/srgb.h"
 #include "util/fp.h"
 
 void render_settings_from_globals(render_settings *rs, const globals *g)
@@ -33,6 +34,7 @@ void render_settings_from_globals(render_settings *rs, const globals *g)
     rs->fog_distance = g->fogdistance;
     rs->fog_color = g->fogcolor;
     rs->weight_cutoff = RENDER_DEFAULT_WEIGHT_CUTOFF;
+    rs->srgb = g->srgb;
 }
 
 static int allocate_cache(render_ctx *ctx, rl_error *err)
@@ -117,8 +119,14 @@ static unsigned char to_byte(double v)
     return (unsigned char)(v * 255.0 + 0.5);
 }
 
-static void store_pixel(unsigned char *out, int x, rgb c)
+static void store_pixel(const render_ctx *ctx, unsigned char *out, int x, rgb c)
 {
+    if (ctx->settings.srgb) {
+        out[3 * x] = srgb_encode_byte(c.r);
+        out[3 * x + 1] = srgb_encode_byte(c.g);
+        out[3 * x + 2] = srgb_encode_byte(c.b);
+        return;
+    }
     out[3 * x] = to_byte(c.r);
     out[3 * x + 1] = to_byte(c.g);
     out[3 * x + 2] = to_byte(c.b);
@@ -131,7 +139,7 @@ static void render_row_centres(render_ctx *ctx, int y, unsigned char *out)
     int x;
     for (x = 0; x < ctx->settings.width; x++) {
         uint64_t id = rng_hash4((uint64_t)x, (uint64_t)y, 0, 0);
-        store_pixel(out, x, trace_through(ctx, x + 0.5, y + 0.5, id));
+        store_pixel(ctx, out, x, trace_through(ctx, x + 0.5, y + 0.5, id));
     }
 }
 
@@ -196,6 +204,23 @@ double aa_corner_difference(const rgb corner[4])
     return (hi[0] - lo[0]) + (hi[1] - lo[1]) + (hi[2] - lo[2]);
 }
 
+/* The corners as they would be written under sRGB (4.12.7 compares
+ * written values; docs/images.md). */
+static double aa_corner_difference_srgb(const rgb corner[4])
+{
+    rgb encoded[4];
+    int i;
+    for (i = 0; i < 4; i++)
+        encoded[i] = rgb_make(srgb_encode(corner[i].r), srgb_encode(corner[i].g), srgb_encode(corner[i].b));
+    return aa_corner_difference(encoded);
+}
+
+static int aa_corners_differ(const render_ctx *ctx, const rgb corner[4])
+{
+    double difference = ctx->settings.srgb ? aa_corner_difference_srgb(corner) : aa_corner_difference(corner);
+    return difference > ctx->settings.aa_threshold;
+}
+
 static rgb mean4(rgb a, rgb b, rgb c, rgb d)
 {
     return rgb_scale(rgb_add(rgb_add(a, b), rgb_add(c, d)), 0.25);
@@ -210,8 +235,7 @@ static rgb aa_square(render_ctx *ctx, long gx, int local_y, int size, int y)
     corner[1] = grid_sample(ctx, gx + size, local_y, y);
     corner[2] = grid_sample(ctx, gx, local_y + size, y);
     corner[3] = grid_sample(ctx, gx + size, local_y + size, y);
-    if (size > 1 &&
-        (ctx->settings.aa_threshold <= 0.0 || aa_corner_difference(corner) > ctx->settings.aa_threshold)) {
+    if (size > 1 && (ctx->settings.aa_threshold <= 0.0 || aa_corners_differ(ctx, corner))) {
         int half = size / 2;
         return mean4(aa_square(ctx, gx, local_y, half, y), aa_square(ctx, gx + half, local_y, half, y),
                      aa_square(ctx, gx, local_y + half, half, y), aa_square(ctx, gx + half, local_y + half, half, y));
@@ -239,7 +263,7 @@ static void render_row_adaptive(render_ctx *ctx, int y, unsigned char *out)
     int x;
     cache_move_to_row(ctx, y);
     for (x = 0; x < ctx->settings.width; x++)
-        store_pixel(out, x, aa_square(ctx, (long)x * ctx->cells, 0, ctx->cells, y));
+        store_pixel(ctx, out, x, aa_square(ctx, (long)x * ctx->cells, 0, ctx->cells, y));
 }
 
 int render_row(render_ctx *ctx, int y, unsigned char *rgb_out, rl_error *err)

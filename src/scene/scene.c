@@ -189,6 +189,14 @@ static int file_exists(const char *path)
     return 1;
 }
 
+void scene_set_image_maps_srgb(scene *s, int srgb)
+{
+    int i;
+    for (i = 0; i < s->texture_count; i++)
+        if (s->textures[i]->image)
+            s->textures[i]->image->srgb = srgb;
+}
+
 const raster *scene_load_image(scene *s, const char *path, image_format format, srcloc loc, rl_error *err)
 {
     struct scene_image **grown, *entry;

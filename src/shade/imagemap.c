@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "raylab/texture.h"
+#include "shade/srgb.h"
 
 /* Image coordinates and, per axis, whether the image repeats along it
  * (bilinear filtering then wraps across the edge instead of clamping). */
@@ -99,37 +100,43 @@ static int wrap_index(long i, int size)
 
 static int texel_index(long i, int size, int wrap) { return wrap ? wrap_index(i, size) : clamp_index(i, size); }
 
-/* The texel in column x, row y counted from the bottom, as 0..1 colour. */
-static rgb texel(const raster *image, int x, int y_from_bottom)
+/* The texel in column x, row y counted from the bottom, as 0..1 linear
+ * colour: the bytes themselves, or their sRGB decoding (docs/images.md). */
+static rgb texel(const image_map *map, int x, int y_from_bottom)
 {
+    const raster *image = map->image;
     const unsigned char *px =
         image->pixels + ((size_t)(image->height - 1 - y_from_bottom) * (size_t)image->width + (size_t)x) * 3;
+    if (map->srgb)
+        return rgb_make(srgb_byte_to_linear[px[0]], srgb_byte_to_linear[px[1]], srgb_byte_to_linear[px[2]]);
     return rgb_make(px[0] / 255.0, px[1] / 255.0, px[2] / 255.0);
 }
 
 /* 4.4.11.6 nointerpolate: the texel containing (u, v). u = 1 (from rounding
  * a tiny negative u) stays in the last column. */
-static rgb nearest_texel(const raster *image, const image_uv *uv)
+static rgb nearest_texel(const image_map *map, const image_uv *uv)
 {
+    const raster *image = map->image;
     int x = clamp_index((long)floor(uv->u * image->width), image->width);
     int y = clamp_index((long)floor(uv->v * image->height), image->height);
-    return texel(image, x, y);
+    return texel(map, x, y);
 }
 
 /* 4.4.11.6 interpolate: bilinear between the four texel centres around
  * (u, v); texel (i, j) has its centre at ((i + 0.5) / width, (j + 0.5) /
  * height). Across an edge the image wraps where it repeats and clamps
  * where it does not. */
-static rgb bilinear_texel(const raster *image, const image_uv *uv)
+static rgb bilinear_texel(const image_map *map, const image_uv *uv)
 {
+    const raster *image = map->image;
     double s = uv->u * image->width - 0.5, t = uv->v * image->height - 0.5;
     double s0 = floor(s), t0 = floor(t), fs = s - s0, ft = t - t0;
     int x0 = texel_index((long)s0, image->width, uv->wrap_u);
     int x1 = texel_index((long)s0 + 1, image->width, uv->wrap_u);
     int y0 = texel_index((long)t0, image->height, uv->wrap_v);
     int y1 = texel_index((long)t0 + 1, image->height, uv->wrap_v);
-    rgb bottom = rgb_mix(texel(image, x0, y0), texel(image, x1, y0), fs);
-    rgb top = rgb_mix(texel(image, x0, y1), texel(image, x1, y1), fs);
+    rgb bottom = rgb_mix(texel(map, x0, y0), texel(map, x1, y0), fs);
+    rgb top = rgb_mix(texel(map, x0, y1), texel(map, x1, y1), fs);
     return rgb_mix(bottom, top, ft);
 }
 
@@ -147,7 +154,7 @@ int image_map_lookup(const image_map *map, vec3 p, rgb *out)
     /* Keeps NaN (from a non-finite point) away from the integer casts. */
     uv.u = fmin(fmax(uv.u, 0.0), 1.0);
     uv.v = fmin(fmax(uv.v, 0.0), 1.0);
-    *out = map->interpolate ? bilinear_texel(image, &uv) : nearest_texel(image, &uv);
+    *out = map->interpolate ? bilinear_texel(map, &uv) : nearest_texel(map, &uv);
     return 1;
 }
 

@@ -230,6 +230,22 @@ START_TEST(globals_keywords)
 }
 END_TEST
 
+/* The gamma extension (docs/images.md): linear unless the scene says srgb;
+ * the last one wins. */
+START_TEST(globals_gamma)
+{
+    scene *s = parse_ok("Sphere: :end" LIGHT);
+    ck_assert_int_eq(s->globals.srgb, 0);
+    scene_free(s);
+    s = parse_ok("Globals: gamma SRGB :end Sphere: :end" LIGHT);
+    ck_assert_int_eq(s->globals.srgb, 1);
+    scene_free(s);
+    s = parse_ok("Globals: gamma srgb :end Globals: gamma Linear :end Sphere: :end" LIGHT);
+    ck_assert_int_eq(s->globals.srgb, 0);
+    scene_free(s);
+}
+END_TEST
+
 START_TEST(light_and_camera_keywords)
 {
     scene *s = parse_ok("Sphere: :end Light: location 1 2 3 color 0.5 0.25 1 size 2 softness 3 jitter 0.7 :end "
@@ -511,6 +527,7 @@ Suite *suite_parser(void)
     TCase *tc = tcase_create("parser");
     tcase_add_test(tc, demo1_of_3_1);
     tcase_add_test(tc, every_default);
+    tcase_add_test(tc, globals_gamma);
     tcase_add_test(tc, primitive_defaults);
     tcase_add_test(tc, primitive_keywords);
     tcase_add_test(tc, globals_keywords);

@@ -199,6 +199,73 @@ START_TEST(corner_difference_sums_channels)
 }
 END_TEST
 
+/* --gamma=srgb: the threshold compares the values as written (4.12.7). */
+static void rig_use_srgb(rig *r)
+{
+    rl_error err;
+    render_ctx_free(r->ctx);
+    r->settings.srgb = 1;
+    r->ctx = render_ctx_new(r->scene, &r->settings, &err);
+    ck_assert_ptr_nonnull(r->ctx);
+}
+
+/* The edge scene's wall in grey `level`, against black. */
+static rig rig_open_grey_edge(double level, int srgb)
+{
+    char text[512];
+    rig r;
+    snprintf(text, sizeof text,
+             "Box: corners -100 10 -100 -1.6 10.0001 100 texture: color %g %g %g ambient 1 diffuse 0 phong 0 :end :end "
+             "Light: location 0 0 0 :end Camera: location 0 0 0 viewpoint 0 1 0 :end",
+             level, level, level);
+    r = rig_open(text, 8, 4, 2, 0.3, 0.0);
+    if (srgb)
+        rig_use_srgb(&r);
+    return r;
+}
+
+/* A dark edge: 0.03 against 0 differs by 3 x 0.03 = 0.09 in linear values
+ * (no split), by 3 x 0.18975 = 0.569 written as sRGB (split). */
+START_TEST(srgb_threshold_sees_dark_edges)
+{
+    rig r = rig_open_grey_edge(0.03, 0);
+    unsigned char *pixels = render_all(&r);
+    ck_assert_msg(r.ctx->stats.camera_rays == 45, "linear: %llu rays", r.ctx->stats.camera_rays);
+    ck_assert_int_eq(pixels[0], 8); /* 0.03 * 255 = 7.65 */
+    free(pixels);
+    rig_close(&r);
+    r = rig_open_grey_edge(0.03, 1);
+    pixels = render_all(&r);
+    ck_assert_msg(r.ctx->stats.camera_rays == 45 + 17, "sRGB: %llu rays", r.ctx->stats.camera_rays);
+    ck_assert_int_eq(pixels[0], 48); /* 0.18975 * 255 = 48.39 */
+    ck_assert_int_eq(pixels[6], 21); /* the split pixel: 0.03 / 4 = 0.0075 -> 20.99 */
+    ck_assert_int_eq(pixels[9], 0);
+    free(pixels);
+    rig_close(&r);
+}
+END_TEST
+
+/* A bright edge: 0.95 against 0.8 differs by 3 x 0.15 = 0.45 in linear
+ * values (split), by 3 x 0.0714 = 0.214 written as sRGB (no split). */
+START_TEST(srgb_threshold_ignores_bright_steps)
+{
+    rig r = rig_open("Box: corners -100 10 -100 -1.6 10.0001 100 texture: color 0.95 0.95 0.95 ambient 1 diffuse 0 "
+                     "phong 0 :end :end Light: location 0 0 0 :end Camera: location 0 0 0 viewpoint 0 1 0 :end "
+                     "Globals: backgroundcolor 0.8 0.8 0.8 :end",
+                     8, 4, 2, 0.3, 0.0);
+    unsigned char *pixels = render_all(&r);
+    ck_assert_msg(r.ctx->stats.camera_rays == 45 + 17, "linear: %llu rays", r.ctx->stats.camera_rays);
+    free(pixels);
+    rig_use_srgb(&r);
+    pixels = render_all(&r);
+    ck_assert_msg(r.ctx->stats.camera_rays == 45, "sRGB: %llu rays", r.ctx->stats.camera_rays);
+    ck_assert_int_eq(pixels[0], 249); /* 0.95 */
+    ck_assert_int_eq(pixels[9], 231); /* 0.8 */
+    free(pixels);
+    rig_close(&r);
+}
+END_TEST
+
 Suite *suite_antialias(void)
 {
     Suite *s = suite_create("antialias");
@@ -212,6 +279,8 @@ Suite *suite_antialias(void)
     tcase_add_test(tc, jitter_stays_within_its_square);
     tcase_add_test(tc, rows_do_not_depend_on_earlier_rows);
     tcase_add_test(tc, corner_difference_sums_channels);
+    tcase_add_test(tc, srgb_threshold_sees_dark_edges);
+    tcase_add_test(tc, srgb_threshold_ignores_bright_steps);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -1,0 +1,109 @@
+# --gamma=srgb and the Globals keyword gamma (docs/images.md): an image map
+# shown at ambient 1 comes back as its own bytes in every format; a flat
+# grey comes out as its sRGB byte; the default stays linear, byte for byte;
+# PNG output is tagged sRGB only under srgb, and the tag survives -c,
+# rl-join and rl-convert; strips and resumed renders match the whole one;
+# bad values are refused with their place.
+. "$(dirname "$0")/lib.sh"
+cd "$work"
+textures="$scenes/doc/textures"
+png=yes
+printf 'P6 1 1 255\n\0\0\0' >probe.ppm
+"$RAYLAB_TOOLS_DIR/rl-convert" probe.ppm probe.png >/dev/null 2>&1 || png=no
+# a plain PGM holding the darkest, middle and brightest bytes
+printf 'P2\n4 2\n255\n0 1 2 3\n128 200 254 255\n' >grey.pgm
+kinds="ppm:$textures/myface.ppm tga:$textures/myface.tga iff:$textures/myface.iff iff:$textures/myface-cmap.iff"
+[ $png = no ] || { "$RAYLAB_TOOLS_DIR/rl-convert" "$textures/myface.ppm" face.png && kinds="$kinds png:face.png"; }
+
+# map KIND FILE WIDTH HEIGHT: the picture on a plane seen head-on, a texel
+# a pixel (as tests/cli/test_image_maps.sh).
+map_scene() {
+  cat >map.rl <<SCENE
+Plane: normal 0 -1 0 offset 0
+  texture: ambient 1 diffuse 0 phong 0
+    image: $1 $2 :end
+    transform: scale 2 1 1 rotate 90 0 0 :end
+  :end
+:end
+Light: :end
+Camera: location 1 -2.5 0.5 viewpoint 1 0 0.5 aspect 4 2 5 :end
+SCENE
+}
+
+ppm_pixels "$textures/myface.ppm" >want.raw
+for pair in $kinds; do
+  map_scene "${pair%%:*}" "${pair#*:}"
+  for gamma in --gamma=srgb --gamma=linear; do
+    expect_status 0 "$RAYLAB" -imap.rl -ogot.ppm -w64 -h32 --quiet $gamma
+    ppm_pixels got.ppm >got.raw
+    cmp -s got.raw want.raw || fail "${pair#*:} $gamma: the mapped picture does not come back as its own bytes"
+  done
+done
+# the grey picture, a texel a pixel at 4 x 2
+map_scene ppm grey.pgm
+expect_status 0 "$RAYLAB" -imap.rl -ogrey.ppm -w4 -h2 --quiet --gamma=srgb
+[ "$(bytes grey.ppm 11 24)" = "0 0 0 1 1 1 2 2 2 3 3 3 128 128 128 200 200 200 254 254 254 255 255 255" ] ||
+  fail "grey under sRGB: $(bytes grey.ppm 11 24)"
+
+# A flat grey of 0.5 fills the picture: 128 linear, 188 as sRGB (0.7354).
+flat='Plane: normal 0 -1 0 offset 0 texture: color 0.5 0.5 0.5 ambient 1 diffuse 0 phong 0 :end :end Light: :end Camera: location 0 -5 0 :end'
+printf '%s\n' "$flat" >flat.rl
+expect_status 0 "$RAYLAB" -iflat.rl -oflat.ppm -w2 -h1 --quiet
+[ "$(bytes flat.ppm 11 6)" = "128 128 128 128 128 128" ] || fail "linear 0.5: $(bytes flat.ppm 11 6)"
+expect_status 0 "$RAYLAB" -iflat.rl -oflat.ppm -w2 -h1 --quiet --gamma=srgb
+[ "$(bytes flat.ppm 11 6)" = "188 188 188 188 188 188" ] || fail "sRGB 0.5: $(bytes flat.ppm 11 6)"
+printf 'Globals: gamma SRGB :end\n%s\n' "$flat" >flat-globals.rl
+expect_status 0 "$RAYLAB" -iflat-globals.rl -oflat.ppm -w2 -h1 --quiet
+[ "$(bytes flat.ppm 11 6)" = "188 188 188 188 188 188" ] || fail "Globals gamma srgb: $(bytes flat.ppm 11 6)"
+expect_status 0 "$RAYLAB" -iflat-globals.rl -oflat.ppm -w2 -h1 --quiet --gamma=linear
+[ "$(bytes flat.ppm 11 6)" = "128 128 128 128 128 128" ] || fail "--gamma=linear over Globals: $(bytes flat.ppm 11 6)"
+
+# The default is linear, byte for byte.
+expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -odefault.tga -w48 -h36 -ar2 --quiet
+expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -olinear.tga -w48 -h36 -ar2 --quiet --gamma=linear
+cmp -s default.tga linear.tga || fail "--gamma=linear changed the bytes"
+expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -osrgb.tga -w48 -h36 -ar2 --quiet --gamma=srgb
+cmp -s default.tga srgb.tga && fail "--gamma=srgb changed nothing"
+
+# -c after ctrl-c, and four strips joined, give the whole render's bytes.
+formats="tga"
+[ $png = no ] || formats="tga png"
+for f in $formats; do
+  expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -owhole.$f -w48 -h36 -ar2 --quiet --gamma=srgb
+  expect_status 130 "$RAYLAB" -i"$scenes/demo1.rl" -opart.$f -w48 -h36 -ar2 --quiet --gamma=srgb --interrupt-after=10
+  expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -opart.$f -w48 -h36 -ar2 --quiet --gamma=srgb -c
+  cmp -s whole.$f part.$f || fail "$f: -c under sRGB differs from the whole render"
+  for rows in 0:9 9:20 20:21 21:36; do
+    expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -os$rows.$f -w48 -h36 -ar2 --quiet --gamma=srgb --rows=$rows
+  done
+  expect_status 0 "$RAYLAB_TOOLS_DIR/rl-join" joined.$f s0:9.$f s9:20.$f s20:21.$f s21:36.$f
+  cmp -s whole.$f joined.$f || fail "$f: strips under sRGB joined differ from the whole render"
+done
+
+# PNG: an sRGB chunk (PNG 1.2, 4.2.2.5) under srgb only; it survives
+# rl-convert (and rl-join above, byte for byte).
+if [ $png = yes ]; then
+  grep -q sRGB whole.png || fail "the sRGB render's PNG has no sRGB chunk"
+  [ "$(od -A n -t x1 -j 33 -N 16 whole.png | tr -d ' \n')" = "0000000467414d410000b18f0bfc6105" ] ||
+    fail "the PNG's gAMA chunk is not 0.45455 right after IHDR: $(od -A n -t x1 -j 33 -N 16 whole.png)"
+  expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -olinear.png -w48 -h36 --quiet
+  grep -q -e sRGB -e gAMA linear.png && fail "the linear render's PNG is tagged"
+  expect_status 0 "$RAYLAB_TOOLS_DIR/rl-convert" whole.png copy.png
+  grep -q sRGB copy.png || fail "rl-convert dropped the sRGB chunk"
+  expect_status 0 "$RAYLAB_TOOLS_DIR/rl-convert" linear.png copy.png
+  grep -q sRGB copy.png && fail "rl-convert tagged a linear PNG"
+  if command -v pngcheck >/dev/null 2>&1; then
+    pngcheck -v whole.png | grep -q "rendering intent = perceptual" || fail "pngcheck: $(pngcheck -v whole.png)"
+  fi
+fi
+
+# Refusals name the value (and, in a scene, its place).
+expect_status 2 "$RAYLAB" -iflat.rl -ox.ppm --gamma=2.2
+expect_stderr "raylab: error: --gamma takes srgb or linear, not '2.2'"
+expect_status 2 "$RAYLAB" -iflat.rl -ox.ppm --gamma=srgb --gamma=linear
+expect_stderr "raylab: error: --gamma is given more than once"
+printf 'Globals:\n  gamma 2.2\n:end\n%s\n' "$flat" >bad.rl
+expect_status 1 "$RAYLAB" -ibad.rl -ox.ppm
+expect_stderr "bad.rl:2:9: error: unknown gamma '2.2': expected linear or srgb"
+[ ! -e x.ppm ] || fail "a refused render wrote its output"
+finish

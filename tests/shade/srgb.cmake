@@ -1,0 +1,1 @@
+raylab_add_suite(srgb test_srgb.c)
