@@ -5,6 +5,7 @@
 # rl-join and rl-convert; strips and resumed renders match the whole one;
 # bad values are refused with their place.
 . "$(dirname "$0")/lib.sh"
+. "$(dirname "$0")/texel_map.sh"
 cd "$work"
 textures="$scenes/doc/textures"
 png=yes
@@ -15,24 +16,9 @@ printf 'P2\n4 2\n255\n0 1 2 3\n128 200 254 255\n' >grey.pgm
 kinds="ppm:$textures/myface.ppm tga:$textures/myface.tga iff:$textures/myface.iff iff:$textures/myface-cmap.iff"
 [ $png = no ] || { "$RAYLAB_TOOLS_DIR/rl-convert" "$textures/myface.ppm" face.png && kinds="$kinds png:face.png"; }
 
-# map KIND FILE WIDTH HEIGHT: the picture on a plane seen head-on, a texel
-# a pixel (as tests/cli/test_image_maps.sh).
-map_scene() {
-  cat >map.rl <<SCENE
-Plane: normal 0 -1 0 offset 0
-  texture: ambient 1 diffuse 0 phong 0
-    image: $1 $2 :end
-    transform: scale 2 1 1 rotate 90 0 0 :end
-  :end
-:end
-Light: :end
-Camera: location 1 -2.5 0.5 viewpoint 1 0 0.5 aspect 4 2 5 :end
-SCENE
-}
-
 ppm_pixels "$textures/myface.ppm" >want.raw
 for pair in $kinds; do
-  map_scene "${pair%%:*}" "${pair#*:}"
+  texel_map_scene "${pair%%:*}" "${pair#*:}"
   for gamma in --gamma=srgb --gamma=linear; do
     expect_status 0 "$RAYLAB" -imap.rl -ogot.ppm -w64 -h32 --quiet $gamma
     ppm_pixels got.ppm >got.raw
@@ -40,7 +26,7 @@ for pair in $kinds; do
   done
 done
 # the grey picture, a texel a pixel at 4 x 2
-map_scene ppm grey.pgm
+texel_map_scene ppm grey.pgm
 expect_status 0 "$RAYLAB" -imap.rl -ogrey.ppm -w4 -h2 --quiet --gamma=srgb
 [ "$(bytes grey.ppm 11 24)" = "0 0 0 1 1 1 2 2 2 3 3 3 128 128 128 200 200 200 254 254 254 255 255 255" ] ||
   fail "grey under sRGB: $(bytes grey.ppm 11 24)"

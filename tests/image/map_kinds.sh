@@ -4,24 +4,16 @@
 # pixel), renders the same bytes as the P6 file an independent decoder makes
 # of it, and those bytes are that P6 file's pixels.
 . "$RAYLAB_SOURCE_DIR/tests/image/image_lib.sh"
+. "$RAYLAB_SOURCE_DIR/tests/cli/texel_map.sh"
 need tgatoppm ppmtotga convert pamdepth ppmtoppm ppmtopgm pamditherbw pamtopnm pnmtoplainpnm pngtopnm pnmtopng
 RAYLAB=${RAYLAB:?RAYLAB must name the raylab binary}
 face="$RAYLAB_SOURCE_DIR/scenes/doc/textures/myface.ppm"
 png=yes
 "$TOOLS/rl-convert" "$face" probe.png >/dev/null 2>&1 || png=no
 
-# render KIND FILE OUT: the picture mapped texel for texel (docs/textures.md).
+# render KIND FILE OUT
 render() {
-    cat >map.rl <<SCENE
-Plane: normal 0 -1 0 offset 0
-  texture: ambient 1 diffuse 0 phong 0
-    image: $1 $2 :end
-    transform: scale 2 1 1 rotate 90 0 0 :end
-  :end
-:end
-Light: :end
-Camera: location 1 -2.5 0.5 viewpoint 1 0 0.5 aspect 4 2 5 :end
-SCENE
+    texel_map_scene "$1" "$2"
     "$RAYLAB" -imap.rl -o"$3" -fppm -w64 -h32 --quiet || fail "rendering $2"
 }
 
