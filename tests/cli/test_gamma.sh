@@ -11,8 +11,10 @@ textures="$scenes/doc/textures"
 png=yes
 printf 'P6 1 1 255\n\0\0\0' >probe.ppm
 "$RAYLAB_TOOLS_DIR/rl-convert" probe.ppm probe.png >/dev/null 2>&1 || png=no
-# a plain PGM holding the darkest, middle and brightest bytes
-printf 'P2\n4 2\n255\n0 1 2 3\n128 200 254 255\n' >grey.pgm
+# a 64 x 32 plain PGM holding every byte value 8 times, and the P6 it is
+awk 'BEGIN { print "P2 64 32 255"; for (i = 0; i < 2048; i++) print i % 256 }' >grey.pgm
+LC_ALL=C awk 'BEGIN { printf "P6\n64 32\n255\n"; for (i = 0; i < 2048; i++) printf "%c%c%c", i % 256, i % 256, i % 256 }' \
+  >grey.ppm
 kinds="ppm:$textures/myface.ppm tga:$textures/myface.tga iff:$textures/myface.iff iff:$textures/myface-cmap.iff"
 [ $png = no ] || { "$RAYLAB_TOOLS_DIR/rl-convert" "$textures/myface.ppm" face.png && kinds="$kinds png:face.png"; }
 
@@ -25,11 +27,11 @@ for pair in $kinds; do
     cmp -s got.raw want.raw || fail "${pair#*:} $gamma: the mapped picture does not come back as its own bytes"
   done
 done
-# the grey picture, a texel a pixel at 4 x 2
+# every byte value comes back
 texel_map_scene ppm grey.pgm
-expect_status 0 "$RAYLAB" -imap.rl -ogrey.ppm -w4 -h2 --quiet --gamma=srgb
-[ "$(bytes grey.ppm 11 24)" = "0 0 0 1 1 1 2 2 2 3 3 3 128 128 128 200 200 200 254 254 254 255 255 255" ] ||
-  fail "grey under sRGB: $(bytes grey.ppm 11 24)"
+expect_status 0 "$RAYLAB" -imap.rl -ogot.ppm -w64 -h32 --quiet --gamma=srgb
+cmp -s got.ppm grey.ppm || fail "grey under sRGB: not every byte value came back"
+[ "$(bytes got.ppm 13 12)" = "0 0 0 1 1 1 2 2 2 3 3 3" ] || fail "grey under sRGB: $(bytes got.ppm 13 12)"
 
 # A flat grey of 0.5 fills the picture: 128 linear, 188 as sRGB (0.7354).
 flat='Plane: normal 0 -1 0 offset 0 texture: color 0.5 0.5 0.5 ambient 1 diffuse 0 phong 0 :end :end Light: :end Camera: location 0 -5 0 :end'
