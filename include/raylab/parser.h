@@ -23,4 +23,20 @@ int scene_parse_file(const char *path, scene **out, rl_diagnostics *diag, rl_err
 int scene_parse_text(const char *name, const char *text, size_t size, scene **out, rl_diagnostics *diag,
                      rl_error *err);
 
+/* The words of the language, straight from the parser's keyword tables, for
+ * the editor syntax files (tools/editors/, docs/editors.md): section
+ * openers ("sphere:"), ":end", the keywords inside sections ("radius") and
+ * the named values keywords take ("checker", "planar", "srgb"). All lower
+ * case; a word may be given more than once, and under more than one kind. */
+typedef enum scene_word_kind {
+    SCENE_WORD_SECTION,
+    SCENE_WORD_END,
+    SCENE_WORD_KEYWORD,
+    SCENE_WORD_VALUE
+} scene_word_kind;
+
+typedef void (*scene_word_visitor)(void *user, scene_word_kind kind, const char *word);
+
+void scene_language_words(scene_word_visitor visit, void *user);
+
 #endif

@@ -648,3 +648,16 @@ object *parse_object_section(parser *p, int in_csg)
         return shape_section(p, syntax);
     return csg_section(p);
 }
+
+void parse_object_words(scene_word_visitor visit, void *user)
+{
+    int i;
+    for (i = 0; i < SHAPE_COUNT; i++) {
+        visit(user, SCENE_WORD_SECTION, shape_table[i].section);
+        parse_visit_words(visit, user, shape_table[i].keywords, SCENE_WORD_KEYWORD);
+    }
+    parse_visit_words(visit, user, general_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, bounding_box_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, bounding_sphere_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, csg_words, SCENE_WORD_KEYWORD);
+}

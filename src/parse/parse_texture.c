@@ -210,19 +210,21 @@ static void image_file(parser *p, image_map *m, int which, int *has_file)
     *has_file = 1;
 }
 
+/* 4.4.11.4, in the order of image_mapping. */
+static const char *const mapping_words[] = {"planar", "spherical", "cylindrical", NULL};
+static const keyword_list mapping_keywords = {"matype", mapping_words};
+
 static void image_mapping_item(parser *p, image_map *m)
 {
-    char found[80];
-    token_quote(&p->tok, found, sizeof found);
-    if (parse_test_next(p, "planar"))
-        m->mapping = MAPPING_PLANAR;
-    else if (parse_test_next(p, "spherical"))
-        m->mapping = MAPPING_SPHERICAL;
-    else if (parse_test_next(p, "cylindrical"))
-        m->mapping = MAPPING_CYLINDRICAL;
-    else
+    int which = parse_keyword_index(p, &mapping_keywords);
+    if (which < 0) {
+        char found[80];
+        token_quote(&p->tok, found, sizeof found);
         parse_error(p, p->tok.loc, "unknown map type '%s': expected planar, spherical or cylindrical (4.4.11.4)",
                     found);
+    }
+    m->mapping = (image_mapping)which;
+    parse_next(p);
 }
 
 static void image_section(parser *p, texture *t)
@@ -386,4 +388,12 @@ texture *parse_texture_section(parser *p, const texture *base)
     parse_check_end(p, &opener);
     parse_leave(p);
     return t;
+}
+
+void parse_texture_words(scene_word_visitor visit, void *user)
+{
+    parse_visit_words(visit, user, texture_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, image_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, transform_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, mapping_words, SCENE_WORD_VALUE);
 }

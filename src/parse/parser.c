@@ -344,16 +344,19 @@ static void parse_format(parser *p, globals *g)
 
 /* 5.6: `rendermethod quickscan` and `rendermethod quick` select quickscan;
  * `rendermethod trace` (our addition) the full trace. */
+static const char *const rendermethod_words[] = {"quickscan", "quick", "trace", NULL};
+static const keyword_list rendermethod_keywords = {"rendermethod", rendermethod_words};
+
 static void parse_rendermethod(parser *p, globals *g)
 {
-    char found[80];
-    token_quote(&p->tok, found, sizeof found);
-    if (parse_test_next(p, "quickscan") || parse_test_next(p, "quick"))
-        g->quickscan = 1;
-    else if (parse_test_next(p, "trace"))
-        g->quickscan = 0;
-    else
+    int which = parse_keyword_index(p, &rendermethod_keywords);
+    if (which < 0) {
+        char found[80];
+        token_quote(&p->tok, found, sizeof found);
         parse_error(p, p->tok.loc, "unknown render method '%s': expected quickscan, quick or trace", found);
+    }
+    g->quickscan = which < 2;
+    parse_next(p);
 }
 
 /* Extension (docs/images.md): `gamma srgb` encodes the written values
@@ -744,4 +747,14 @@ int scene_parse_file(const char *path, scene **out, rl_diagnostics *diag, rl_err
     status = scene_parse_text(path, text, size, out, diag, err);
     free(text);
     return status;
+}
+
+void parse_scene_words(scene_word_visitor visit, void *user)
+{
+    parse_visit_words(visit, user, section_words, SCENE_WORD_SECTION);
+    parse_visit_words(visit, user, globals_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, light_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, camera_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, rendermethod_words, SCENE_WORD_VALUE);
+    parse_visit_words(visit, user, gamma_words, SCENE_WORD_VALUE);
 }

@@ -64,6 +64,14 @@ rgb parse_color(parser *p, const char *what);            /* each 0..1 */
 /* A file name: the next word exactly as written (case kept). */
 const char *parse_file_name(parser *p, const char *what);
 
+/* ---- the words of each part's tables (words.c gathers them) ---- */
+/* Visits each word of a NULL-terminated table: a word ending in ':' as a
+ * section, any other as `kind`. */
+void parse_visit_words(scene_word_visitor visit, void *user, const char *const *words, scene_word_kind kind);
+void parse_scene_words(scene_word_visitor visit, void *user);   /* parser.c */
+void parse_object_words(scene_word_visitor visit, void *user);  /* parse_object.c */
+void parse_texture_words(scene_word_visitor visit, void *user); /* parse_texture.c */
+
 /* ---- the parts ---- */
 /* objects: a shape or Csg section (the current token is its opener). */
 object *parse_object_section(parser *p, int in_csg);
