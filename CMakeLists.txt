@@ -156,8 +156,28 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 
-install(TARGETS raylab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# cmake --install (README.md): the program and the image tools a user needs,
+# the manual page, the documentation it points to, the scenes, the editor
+# files (docs/editors.md) and bash completion for all four programs.
+set(RAYLAB_INSTALL_DOCDIR ${CMAKE_INSTALL_DATADIR}/doc/raylab CACHE PATH "Where the documentation goes")
+set(RAYLAB_INSTALL_COMPLETIONDIR ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+    CACHE PATH "Where bash completion scripts go")
+install(TARGETS raylab rl-join rl-imgdiff rl-convert RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES docs/raylab.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(DIRECTORY docs/ DESTINATION ${RAYLAB_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${RAYLAB_INSTALL_DOCDIR})
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/raylab/scenes)
+set(raylab_editors ${PROJECT_SOURCE_DIR}/tools/editors)
+install(FILES ${raylab_editors}/vim/syntax/raylab.vim DESTINATION ${CMAKE_INSTALL_DATADIR}/vim/vimfiles/syntax)
+install(FILES ${raylab_editors}/vim/ftdetect/raylab.vim DESTINATION ${CMAKE_INSTALL_DATADIR}/vim/vimfiles/ftdetect)
+install(DIRECTORY ${raylab_editors}/vim DESTINATION ${CMAKE_INSTALL_DATADIR}/raylab/editors)
+install(FILES ${raylab_editors}/raylab.tmLanguage.json ${raylab_editors}/raylab.tmLanguage
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/raylab/editors)
+install(FILES ${raylab_editors}/vscode/package.json ${raylab_editors}/vscode/language-configuration.json
+              ${raylab_editors}/raylab.tmLanguage.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/raylab/editors/vscode)
+foreach(program raylab rl-join rl-imgdiff rl-convert)
+  install(FILES tools/completion/raylab.bash DESTINATION ${RAYLAB_INSTALL_COMPLETIONDIR} RENAME ${program})
+endforeach()
 
 feature_summary(WHAT ALL)
