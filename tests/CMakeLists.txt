@@ -47,7 +47,7 @@ function(raylab_add_shell_test name script)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RAYLAB_TEST_ENV}" SKIP_RETURN_CODE 77)
 endfunction()
 
-foreach(dir parse scene geom shade render image display app platform cli golden corpus portability)
+foreach(dir parse scene geom shade render image display app platform cli golden corpus portability docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

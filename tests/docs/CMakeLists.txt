@@ -1,0 +1,8 @@
+# The pictures and figures of the documentation. Native builds only: the
+# emulated ones (tools/portability) compare their renders with the native
+# build's already, and the gallery's renders would only repeat that slowly.
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  return()
+endif()
+raylab_add_shell_test(docs.gallery test_gallery.sh)
+raylab_add_shell_test(docs.gallery_tool run_python.sh test_gallery_tool.py)
