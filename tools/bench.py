@@ -231,6 +231,10 @@ def write_docs(sections):
             text = head + begin + "\n" + table + "\n" + end + tail
     with open(path, "w") as f:
         f.write(text)
+    # The figures are drawn from the tables just written (tools/perfplots.py).
+    import perfplots
+    for svg in perfplots.write_plots(text, os.path.join(TOP, "docs", "img")):
+        print("bench: wrote %s" % os.path.relpath(svg, TOP))
 
 
 def main():
