@@ -1,7 +1,8 @@
 # The pictures and figures of the documentation. Native builds only: the
-# emulated ones (tools/portability) compare their renders with the native
-# build's already, and the gallery's renders would only repeat that slowly.
-if(CMAKE_CROSSCOMPILING_EMULATOR)
+# cross builds of tools/portability (32-bit, s390x under qemu) compare every
+# scene's renders with the native build's already, and the gallery would only
+# repeat that, slowly.
+if(CMAKE_CROSSCOMPILING)
   return()
 endif()
 raylab_add_shell_test(docs.gallery test_gallery.sh)
