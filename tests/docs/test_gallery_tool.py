@@ -153,7 +153,7 @@ class Comparison(unittest.TestCase):
                          "2 of 12 pixels differ (the first at x 1, y 2; largest channel difference 4)")
 
     def test_sizes_differ(self):
-        self.assertEqual(gallery.pixel_differences((4, 3, b""), (3, 4, b"")), "4 x 3, the render is 3 x 4")
+        self.assertEqual(gallery.pixel_differences((4, 3, b""), (3, 4, b"")), "it is 4 x 3, the render 3 x 4")
 
 
 class Documents(unittest.TestCase):
@@ -253,7 +253,7 @@ class Check(Temporary):
         self.write("docs/img/t.png", encode_png(self.width, self.height, bytes(pixels), (2,)))
         status, lines = self.check()
         self.assertEqual(status, 1)
-        self.assertEqual(lines[0], "gallery: docs/img/t.png: raylab -iscenes/t.rl -w16 -h12 from its render: "
+        self.assertEqual(lines[0], "gallery: docs/img/t.png is not what raylab -iscenes/t.rl -w16 -h12 renders now: "
                                    "1 of 192 pixels differ (the first at x 7, y 5; largest channel difference 1)")
 
     def test_other_png_bytes_with_the_same_pixels_pass(self):
