@@ -57,7 +57,9 @@ for size in $SIZES; do
     check bits.pbm "PBM $size"
     pnmtoplainpnm bits.pbm >plain.pbm 2>/dev/null && magic plain.pbm P1 pnmtoplainpnm
     check plain.pbm "plain PBM $size"
-    # ImageMagick's plain files (-compress none) and its PBM and PGM.
+    # ImageMagick's plain files (-compress none) and its PBM and PGM (three
+    # sizes: one pixel, a PBM row of 17 bytes, rows of 300).
+    case $size in 1x1 | 129x3 | 300x7) ;; *) continue ;; esac
     for kind in "ppm:-compress none" "pgm:" "pgm:-compress none" "pbm:" "pbm:-compress none" "pgm:-depth 16"; do
         ext=${kind%%:*}
         # shellcheck disable=SC2086
