@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <limits.h>
+#include <stdarg.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -250,6 +251,8 @@ image_writer *image_writer_begin(image_format format, image_sink sink, int width
     return image_writer_begin_named(format, sink, width, height, NULL, err);
 }
 
+void image_writer_set_srgb(image_writer *writer, int srgb) { writer->srgb = srgb; }
+
 int image_writer_write_row(image_writer *writer, const unsigned char *rgb, rl_error *err)
 {
     if (writer->rows_received >= writer->height) {
@@ -354,6 +357,16 @@ int image_reader_set_size(image_reader *reader, unsigned long width, unsigned lo
     return 0;
 }
 
+int image_reader_fail(const image_reader *reader, rl_error *err, const char *format, ...)
+{
+    va_list args;
+    err->loc = srcloc_file(reader->source.name);
+    va_start(args, format);
+    vsnprintf(err->message, sizeof err->message, format, args);
+    va_end(args);
+    return -1;
+}
+
 /* The first bytes, for detection; the source is left at the start. */
 static int peek_format(image_source *source, image_format *format)
 {
@@ -447,6 +460,8 @@ int image_reader_width(const image_reader *reader) { return reader->width; }
 int image_reader_height(const image_reader *reader) { return reader->height; }
 
 image_format image_reader_format(const image_reader *reader) { return reader->codec->format; }
+
+int image_reader_srgb(const image_reader *reader) { return reader->srgb; }
 
 int image_reader_read_row(image_reader *reader, unsigned char *rgb, rl_error *err)
 {
