@@ -91,7 +91,8 @@ endfunction()
 
 raylab_add_shell_test(tests.speed_rules test_speed_rules.sh)
 
-foreach(dir util parse scene geom shade render image display app platform cli golden oracle corpus portability)
+foreach(dir util parse scene geom shade render image display app platform cli golden oracle corpus portability docs
+            editors install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
