@@ -66,13 +66,7 @@ cmp -s j0.ppm j1.ppm && fail "-aj0 and -aj1 gave the same picture"
 cmp -s j05.ppm default.ppm || fail "-aj0.05 is not the default jitter"
 cmp -s j0.ppm j05.ppm && fail "-aj0 and -aj0.05 gave the same picture"
 # -r, -q and -t on a glass plane before a mirror (cli.stats counts its rays)
-cat >glass.rl <<'EOF'
-Globals: picwidth 4 picheight 3 recdepth 3 :end
-Plane: normal 0 -1 0 offset -5 texture: color 1 1 1 reflect 0.5 0.5 0.5 filter 0.5 0.5 0.5 ior 1 :end :end
-Plane: normal 0 -1 0 offset -8 texture: color 1 1 1 reflect 0.5 0.5 0.5 :end :end
-Light: location 0 -2 0 :end
-Camera: location 0 -10 0 viewpoint 0 0 0 :end
-EOF
+cp "$RAYLAB_SOURCE_DIR/tests/cli/glass.rl" glass.rl
 expect_stat reflected_rays 24 -iglass.rl -fnone
 expect_stat reflected_rays 0 -iglass.rl -fnone -r1
 expect_stat refracted_rays 0 -iglass.rl -fnone -r1

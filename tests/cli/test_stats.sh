@@ -50,13 +50,7 @@ expect_counters s.json 76800 "$(json_number shadow_rays s.json)" 0 0 \
 # ray). A pixel: 1 camera, 2 shadow, 2 reflected, 1 refracted ray; every
 # ray tests both planes, and the shadow ray through the glass tests it once
 # more: 13 tests.
-cat >glass.rl <<'EOF'
-Globals: picwidth 4 picheight 3 recdepth 3 :end
-Plane: normal 0 -1 0 offset -5 texture: color 1 1 1 reflect 0.5 0.5 0.5 filter 0.5 0.5 0.5 ior 1 :end :end
-Plane: normal 0 -1 0 offset -8 texture: color 1 1 1 reflect 0.5 0.5 0.5 :end :end
-Light: location 0 -2 0 :end
-Camera: location 0 -10 0 viewpoint 0 0 0 :end
-EOF
+cp "$RAYLAB_SOURCE_DIR/tests/cli/glass.rl" glass.rl
 expect_status 0 "$RAYLAB" -iglass.rl -fnone -ar0 --stats=glass.json
 expect_counters glass.json 12 24 24 12 72 0 156
 expect_status 0 "$RAYLAB" -iglass.rl -fnone -ar0 --stats
