@@ -111,6 +111,11 @@ typedef struct image_reader image_reader;
  * promise). With a format other than AUTO, a file whose first bytes say it
  * is another format (IFF, PPM, PNG) is refused with a message naming both. */
 image_reader *image_reader_open_file(const char *path, image_format format, rl_error *err);
+/* For continuing an interrupted render (-c): also opens a file whose
+ * picture data ends before the rows its header promises (an IFF whose
+ * BODY is cut short; the TGA, PPM and PNG readers still refuse one at
+ * once), so that the whole rows can be read until the first cut one. */
+image_reader *image_reader_open_partial(const char *path, image_format format, rl_error *err);
 image_reader *image_reader_open_memory(const unsigned char *data, size_t size, image_format format,
                                        const char *name, rl_error *err);
 int image_reader_width(const image_reader *reader);
@@ -118,6 +123,9 @@ int image_reader_height(const image_reader *reader);
 image_format image_reader_format(const image_reader *reader);
 /* The next row, top first, as width * 3 bytes. Returns 0 on success. */
 int image_reader_read_row(image_reader *reader, unsigned char *rgb, rl_error *err);
+/* 1 when the last read_row failed because the data ended there (the file
+ * is truncated at that row), 0 otherwise. */
+int image_reader_truncated(const image_reader *reader);
 void image_reader_close(image_reader *reader);
 
 /* A whole image (textures); refuses more than IMAGE_MAX_PIXELS. On failure

@@ -14,7 +14,9 @@ enum {
     EXIT_RAYLAB_OK = 0,
     EXIT_RAYLAB_ERROR = 1,       /* the scene, an image, the render */
     EXIT_RAYLAB_USAGE = 2,       /* the command line */
-    EXIT_RAYLAB_INTERRUPTED = 130 /* ctrl-c: the rows finished were kept */
+    EXIT_RAYLAB_HANGUP = 129,      /* SIGHUP (128 + 1), as SIGINT */
+    EXIT_RAYLAB_INTERRUPTED = 130, /* ctrl-c: the rows finished were kept */
+    EXIT_RAYLAB_TERMINATED = 143   /* SIGTERM (128 + 15), as SIGINT */
 };
 
 typedef struct options {
@@ -40,7 +42,8 @@ typedef struct options {
     int print_stats;              /* --stats: print statistics to stderr */
     int progress;                 /* -1 on a terminal, 0 --quiet, 1 --progress */
     int display_wait;             /* 0 with --no-wait */
-    int interrupt_after;          /* --interrupt-after=N: raise SIGINT after N rows (a test hook) */
+    int interrupt_after;          /* --interrupt-after=N[:SIGNAL]: a signal after N rows (a test hook) */
+    int interrupt_signal;         /* its signal: 0 INT (the default), 1 TERM, 2 HUP, 3 KILL */
     int has_weight_cutoff;
     double weight_cutoff;         /* --weight-cutoff=W (benchmarks; docs/shading.md) */
 } options;

@@ -117,6 +117,10 @@ typedef struct scene {
     int image_count, image_capacity;
     char **strings;
     int string_count, string_capacity;
+    /* Every file the scene reads (image maps, as opened), so that the
+     * output can never be one of them (docs/output.md). */
+    char **input_files;
+    int input_file_count, input_file_capacity;
 
     scene_geometry *geometry;
 } scene;
@@ -143,6 +147,10 @@ int scene_add_top_level(scene *s, object *o);
 int scene_add_light(scene *s, const light *l);
 /* A copy of text that lives as long as the scene (NULL when out of memory). */
 const char *scene_keep_string(scene *s, const char *text);
+
+/* Notes a file the scene reads, by the path it was opened with. 0, or -1
+ * when out of memory. */
+int scene_add_input_file(scene *s, const char *path);
 
 /* Loads an image file once per (path, format); later calls share it.
  * Relative paths are tried as given, then beside the scene file. */

@@ -175,6 +175,42 @@ static int value_argument(options *o, const char *arg, const char *next, int *ha
     return 1; /* not a value flag */
 }
 
+/* --interrupt-after=N or N:SIGNAL, SIGNAL one of INT TERM HUP KILL (the
+ * test hook: that signal after N rows; docs/testing.md). */
+static int interrupt_value(options *o, const char *text, char *message, size_t size)
+{
+    static const char *const names[] = {"INT", "TERM", "HUP", "KILL"};
+    const char *colon = strchr(text, ':');
+    char count[32];
+    size_t n = colon ? (size_t)(colon - text) : strlen(text);
+    int i;
+    if (n == 0 || n >= sizeof count)
+        return fail(message, size, "--interrupt-after takes N or N:SIGNAL, not '%s'", text);
+    memcpy(count, text, n);
+    count[n] = '\0';
+    if (integer_value("--interrupt-after", count, 0, SIDE_MAX, &o->interrupt_after, message, size) != 0)
+        return -1;
+    o->interrupt_signal = 0;
+    if (!colon)
+        return 0;
+    for (i = 0; i < 4; i++)
+        if (strcmp(colon + 1, names[i]) == 0) {
+            o->interrupt_signal = i;
+            return 0;
+        }
+    return fail(message, size, "--interrupt-after: unknown signal '%s' (INT, TERM, HUP or KILL)", colon + 1);
+}
+
+/* Sets *seen, refusing a flag given before (docs/limits.md: every flag at
+ * most once). */
+static int once(int *seen, const char *flag, char *message, size_t size)
+{
+    if (*seen)
+        return fail(message, size, "%s is given more than once", flag);
+    *seen = 1;
+    return 0;
+}
+
 static int switch_argument(options *o, const char *arg, char *message, size_t size)
 {
     if (strcmp(arg, "-q") == 0 || strcmp(arg, "-t") == 0) {
@@ -183,33 +219,38 @@ static int switch_argument(options *o, const char *arg, char *message, size_t si
         o->has_quickscan = 1;
         o->quickscan = arg[1] == 'q';
     } else if (strcmp(arg, "-l") == 0) {
-        o->list_displays = 1;
+        return once(&o->list_displays, "-l", message, size);
     } else if (strcmp(arg, "-c") == 0) {
-        if (o->resume)
-            return fail(message, size, "-c is given more than once");
-        o->resume = 1;
+        return once(&o->resume, "-c", message, size);
     } else if (strcmp(arg, "--help") == 0) {
-        o->help = 1;
+        return once(&o->help, "--help", message, size);
     } else if (strcmp(arg, "--version") == 0) {
-        o->version = 1;
+        return once(&o->version, "--version", message, size);
     } else if (strncmp(arg, "--rows=", 7) == 0) {
         if (o->has_rows)
             return fail(message, size, "--rows is given more than once");
         return rows_value(o, arg + 7, message, size);
     } else if (strncmp(arg, "--stats=", 8) == 0) {
         if (o->stats_file || arg[8] == '\0')
-            return fail(message, size, arg[8] ? "--stats=FILE is given more than once" : "--stats= needs a file name");
+            return fail(message, size, arg[8] ? "--stats=FILE is given more than once" : "--stats= needs a file name, e.g. --stats=render.json");
         o->stats_file = arg + 8;
     } else if (strcmp(arg, "--stats") == 0) {
-        o->print_stats = 1;
+        return once(&o->print_stats, "--stats", message, size);
     } else if (strcmp(arg, "--progress") == 0 || strcmp(arg, "--quiet") == 0) {
+        if (o->progress >= 0)
+            return fail(message, size, "--progress and --quiet may be given once, and not both");
         o->progress = arg[2] == 'p';
     } else if (strcmp(arg, "--no-wait") == 0) {
+        if (o->display_wait == 0)
+            return fail(message, size, "--no-wait is given more than once");
         o->display_wait = 0;
     } else if (strncmp(arg, "--interrupt-after=", 18) == 0) {
-        return integer_value("--interrupt-after", arg + 18, 0, SIDE_MAX, &o->interrupt_after, message, size);
+        if (o->interrupt_after > 0)
+            return fail(message, size, "--interrupt-after is given more than once");
+        return interrupt_value(o, arg + 18, message, size);
     } else if (strncmp(arg, "--weight-cutoff=", 16) == 0) {
-        o->has_weight_cutoff = 1;
+        if (once(&o->has_weight_cutoff, "--weight-cutoff", message, size) != 0)
+            return -1;
         return number_value("--weight-cutoff", arg + 16, 0.0, 1.0, &o->weight_cutoff, message, size);
     } else if (arg[1] == 'q' || arg[1] == 't' || arg[1] == 'l' || arg[1] == 'c') {
         return fail(message, size, "-%c takes no value: '%s'", arg[1], arg);
@@ -251,7 +292,8 @@ void options_print_help(FILE *out)
           "Renders a RayLab scene. A flag's value is attached to it (-w320, not -w 320).\n"
           "\n"
           "  -i<file>     the scene to render (required)\n"
-          "  -o<file>     the output image (required unless the format is none)\n"
+          "  -o<file>     the output image (required unless the format is none); -o- writes\n"
+          "               to standard output; a device, FIFO or socket is written directly\n"
           "  -f<format>   iff (24-bit compressed ILBM, the default), tga, ppm, png or none;\n"
           "               without -f or `format`, the output's extension chooses\n"
           "  -w<width>    picture width in pixels (default 200)\n"
@@ -271,6 +313,7 @@ void options_print_help(FILE *out)
           "  --no-wait    do not wait for a key at the end when a display is open\n"
           "  --help       this text;  --version  the version\n"
           "\n"
-          "ctrl-c stops after the current row and keeps the rows finished so far (exit status 130).\n",
+          "ctrl-c (or SIGTERM, SIGHUP) stops after the current row and keeps the rows finished\n"
+          "so far (exit status 130, 143, 129); a second one stops at once.\n",
           out);
 }

@@ -1,19 +1,18 @@
 /* Progress on a terminal and statistics at the end, like POV-Ray's. */
 #include "app/app.h"
 
-#include <errno.h>
-#include <string.h>
 
 #include "geom/shape.h"
 #include "platform/platform.h"
 
-void progress_start(progress *p, int enabled, int rows_total)
+void progress_start(progress *p, int enabled, int rows_total, int rows_before)
 {
     p->enabled = enabled;
     p->start = platform_seconds();
     p->last_shown = -1.0;
     p->rows_total = rows_total;
-    progress_update(p, 0);
+    p->rows_before = rows_before;
+    progress_update(p, rows_before);
 }
 
 static void format_duration(double seconds, char *buffer, size_t size)
@@ -43,8 +42,8 @@ void progress_update(progress *p, int rows_done)
     p->last_shown = now;
     elapsed = now - p->start;
     format_duration(elapsed, spent, sizeof spent);
-    if (rows_done > 0)
-        format_duration(elapsed / rows_done * (p->rows_total - rows_done), left, sizeof left);
+    if (rows_done > p->rows_before)
+        format_duration(elapsed / (rows_done - p->rows_before) * (p->rows_total - rows_done), left, sizeof left);
     else
         snprintf(left, sizeof left, "?");
     fprintf(stderr, "\rrow %d/%d  %5.1f%%  elapsed %s  left %s   ", rows_done, p->rows_total,
@@ -70,8 +69,15 @@ void stats_print(FILE *out, const run_summary *r, const render_stats *s)
 {
     double pixels = s->pixels ? (double)s->pixels : 1.0;
     int i;
-    fprintf(out, "Statistics: %d x %d pixels, %d of %d rows rendered%s\n", r->width, r->height, r->rows_done,
-            r->rows_total, r->interrupted ? " (interrupted)" : "");
+    if (r->rows_kept == 0)
+        fprintf(out, "Statistics: %d x %d pixels, %d of %d rows rendered%s\n", r->width, r->height, r->rows_done,
+                r->rows_total, r->interrupted ? " (interrupted)" : "");
+    else
+        fprintf(out,
+                "Statistics: %d x %d pixels, %d of %d rows in the picture%s: %d kept from the earlier run (-c), "
+                "%d rendered by this run\n  (the rays and the time below are this run's)\n",
+                r->width, r->height, r->rows_done, r->rows_total, r->interrupted ? " (interrupted)" : "",
+                r->rows_kept, r->rows_done - r->rows_kept);
     fprintf(out, "  camera rays     %14llu  (%.2f per pixel)\n", s->camera_rays, s->camera_rays / pixels);
     fprintf(out, "  shadow rays     %14llu\n", s->shadow_rays);
     fprintf(out, "  reflected rays  %14llu\n", s->reflected_rays);
@@ -85,16 +91,14 @@ void stats_print(FILE *out, const run_summary *r, const render_stats *s)
     fprintf(out, "  time            %14.3f s  (CPU %.3f s)\n", r->seconds, r->cpu_seconds);
 }
 
-int stats_write_json(const char *path, const run_summary *r, const render_stats *s, rl_error *err)
+int stats_write_json(FILE *f, const run_summary *r, const render_stats *s)
 {
-    FILE *f = fopen(path, "w");
-    int i, first = 1, ok;
-    if (!f) {
-        rl_error_set(err, srcloc_file(path), "cannot write the statistics: %s", strerror(errno));
-        return -1;
-    }
+    int i, first = 1;
     fprintf(f, "{\n  \"width\": %d,\n  \"height\": %d,\n  \"rows_total\": %d,\n  \"rows_done\": %d,\n", r->width,
             r->height, r->rows_total, r->rows_done);
+    /* After -c, rows_done counts the picture's rows; the counts below are
+     * this run's, over rows_rendered rows. */
+    fprintf(f, "  \"rows_kept\": %d,\n  \"rows_rendered\": %d,\n", r->rows_kept, r->rows_done - r->rows_kept);
     fprintf(f, "  \"interrupted\": %s,\n  \"pixels\": %llu,\n", r->interrupted ? "true" : "false", s->pixels);
     fprintf(f, "  \"camera_rays\": %llu,\n  \"shadow_rays\": %llu,\n  \"reflected_rays\": %llu,\n", s->camera_rays,
             s->shadow_rays, s->reflected_rays);
@@ -109,11 +113,5 @@ int stats_write_json(const char *path, const run_summary *r, const render_stats 
         first = 0;
     }
     fprintf(f, "},\n  \"seconds\": %.6f,\n  \"cpu_seconds\": %.6f\n}\n", r->seconds, r->cpu_seconds);
-    ok = !ferror(f);
-    ok = fclose(f) == 0 && ok;
-    if (!ok) {
-        rl_error_set(err, srcloc_file(path), "cannot write the statistics");
-        return -1;
-    }
-    return 0;
+    return ferror(f) ? -1 : 0;
 }

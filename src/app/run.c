@@ -1,7 +1,5 @@
 /* The program (3.2): read the command line and the scene, render the rows
  * into the output and the display, stop cleanly on ctrl-c. */
-#include <errno.h>
-#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,9 +11,10 @@
 #include "raylab/parser.h"
 #include "util/grow.h"
 
-/* ctrl-c (3.2) is the platform layer's (platform/platform.h): the first
- * asks the render to stop after the current row, the second exits at once
- * and any earlier image stays as it was. */
+/* ctrl-c (3.2), SIGTERM and SIGHUP are the platform layer's
+ * (platform/platform.h): the first asks the render to stop after the
+ * current row, the second exits at once and any earlier image stays as it
+ * was (docs/output.md). */
 
 /* ---- the job: what to render where ---- */
 
@@ -70,31 +69,101 @@ static image_format choose_format(const job *j)
     return IMAGE_FORMAT_IFF;
 }
 
+/* The output's name says one format and another is written: a warning
+ * naming both; -f, then the scene's `format`, still decides. */
+static void warn_format_disagreement(const job *j)
+{
+    const char *output = j->opts->output;
+    char message[400];
+    image_format named;
+    if (j->format == IMAGE_FORMAT_NONE || !output || strcmp(output, "-") == 0 ||
+        image_format_from_extension(output, &named) != 0 || named == j->format)
+        return;
+    if (j->opts->has_format) {
+        snprintf(message, sizeof message, "the name says %s, but -f%s writes %s (-f decides)",
+                 image_format_name(named), image_format_name(j->format), image_format_name(j->format));
+        rl_diagnostics_print_to_stderr(NULL, srcloc_file(output), message);
+    } else {
+        snprintf(message, sizeof message, "`format %s` writes %s, but the output %s says %s (-f decides)",
+                 image_format_name(j->format), image_format_name(j->format), output, image_format_name(named));
+        rl_diagnostics_print_to_stderr(NULL, j->scene->globals.format_loc, message);
+    }
+}
+
+/* Never the input (docs/output.md): a file RayLab writes must not be the
+ * scene or an image map it reads, however spelt (the same device and
+ * inode). */
+static int check_not_an_input(const job *j, const char *path, rl_error *err)
+{
+    const scene *s = j->scene;
+    int i, same;
+    if (strcmp(path, "-") == 0)
+        return 0;
+    same = strcmp(j->opts->input, "-") == 0 ? platform_same_file_as_stdin(path)
+                                              : platform_same_file(path, j->opts->input);
+    if (same) {
+        rl_error_set(err, srcloc_file(path), "this is the scene file %s: writing it would destroy the scene",
+                     j->opts->input);
+        return -1;
+    }
+    for (i = 0; i < s->input_file_count; i++) {
+        if (platform_same_file(path, s->input_files[i])) {
+            rl_error_set(err, srcloc_file(path),
+                         "this is the image file %s, which the scene reads: writing it would destroy it",
+                         s->input_files[i]);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* --stats=FILE is checked like the output, before any work. */
+static int check_stats_file(job *j, rl_error *err, int *status)
+{
+    const char *stats = j->opts->stats_file, *output = j->format == IMAGE_FORMAT_NONE ? NULL : j->opts->output;
+    *status = EXIT_RAYLAB_USAGE;
+    if (!stats)
+        return 0;
+    if (output && (strcmp(stats, output) == 0 || platform_same_file(stats, output))) {
+        rl_error_set(err, srcloc_file(output_name(stats)), "--stats and -o name the same file");
+        return -1;
+    }
+    if (check_not_an_input(j, stats, err) != 0)
+        return -1;
+    return output_destination_check(stats, "the statistics file", 0, err, status);
+}
+
 static int check_output(job *j, rl_error *err, int *status)
 {
     long max_side;
     int height = j->row_end - j->row_begin;
     *status = EXIT_RAYLAB_USAGE;
     if (j->format == IMAGE_FORMAT_NONE)
-        return 0;
+        return check_stats_file(j, err, status);
     if (!j->opts->output) {
         rl_error_set(err, srcloc_file("raylab"), "no output file: give -o<file>, or -fnone to render without one");
         return -1;
     }
+    if (check_not_an_input(j, j->opts->output, err) != 0)
+        return -1;
     *status = EXIT_RAYLAB_ERROR;
     if (!image_format_available(j->format)) {
-        rl_error_set(err, srcloc_file(j->opts->output),
+        rl_error_set(err, srcloc_file(output_name(j->opts->output)),
                      "%s output is not available in this build: rebuild RayLab with libpng-dev installed",
                      image_format_name(j->format));
         return -1;
     }
     max_side = image_format_max_dimension(j->format);
     if (j->settings.width > max_side || height > max_side) {
-        rl_error_set(err, srcloc_file(j->opts->output), "a %d x %d picture is too large for %s, which stores at most %ld pixels a side",
+        rl_error_set(err, srcloc_file(output_name(j->opts->output)),
+                     "a %d x %d picture is too large for %s, which stores at most %ld pixels a side",
                      j->settings.width, height, image_format_name(j->format), max_side);
         return -1;
     }
-    return 0;
+    if (output_destination_check(j->opts->output, "the output", j->opts->resume, err, status) != 0)
+        return -1;
+    warn_format_disagreement(j);
+    return check_stats_file(j, err, status);
 }
 
 static int job_setup(job *j, rl_error *err, int *status)
@@ -164,19 +233,29 @@ static int open_display(run_state *st, rl_error *err)
     return 0;
 }
 
-/* -c: copies the rows an interrupted render left in the output. */
+/* A row of the earlier file that is cut short: a warning, and -c goes on
+ * from the last whole row. */
+static void warn_truncated(const rl_error *err)
+{
+    char message[RL_MESSAGE_MAX + 64];
+    snprintf(message, sizeof message, "%s; -c continues from there", err->message);
+    rl_diagnostics_print_to_stderr(NULL, err->loc, message);
+}
+
+/* -c: copies the rows an interrupted render left in the output, reading
+ * every one of them, so that a damaged file is never taken for a whole one. */
 static int resume_rows(run_state *st, rl_error *err, int *complete)
 {
     job *j = st->job;
     const char *target = j->opts->output;
     image_reader *reader;
-    int rows, width, total = j->row_end - j->row_begin, y;
+    int rows, width, total = j->row_end - j->row_begin, y, truncated = 0;
     *complete = 0;
     if (!platform_path_exists(target)) {
         fprintf(stderr, "raylab: %s does not exist yet: rendering it whole\n", target);
         return 0;
     }
-    reader = image_reader_open_file(target, j->format, err);
+    reader = image_reader_open_partial(target, j->format, err);
     if (!reader)
         return -1;
     width = image_reader_width(reader);
@@ -187,21 +266,34 @@ static int resume_rows(run_state *st, rl_error *err, int *complete)
         image_reader_close(reader);
         return -1;
     }
-    if (rows == total) {
-        *complete = 1;
-        image_reader_close(reader);
-        return 0;
-    }
-    for (y = 0; y < rows; y++) {
-        if (image_reader_read_row(reader, st->row, err) != 0 || output_write_row(&st->out, st->row, err) != 0) {
+    for (y = 0; y < rows && !truncated; y++) {
+        if (image_reader_read_row(reader, st->row, err) != 0) {
+            if (!image_reader_truncated(reader)) {
+                image_reader_close(reader);
+                return -1;
+            }
+            warn_truncated(err);
+            truncated = 1;
+            rows = y;
+        } else if (output_write_row(&st->out, st->row, err) != 0) {
             image_reader_close(reader);
             return -1;
         }
     }
     image_reader_close(reader);
+    *complete = rows == total;
     st->rows_done = rows;
     st->first_row = rows;
     return 0;
+}
+
+/* The test hook (--interrupt-after=N[:SIGNAL]): the signal comes after
+ * this run's Nth row, as if sent during the next one. */
+static void interrupt_hook(const run_state *st, int y)
+{
+    const options *o = st->job->opts;
+    if (o->interrupt_after > 0 && y + 1 - (st->job->row_begin + st->first_row) == o->interrupt_after)
+        platform_raise((platform_signal)o->interrupt_signal);
 }
 
 static int render_rows(run_state *st, rl_error *err)
@@ -218,52 +310,89 @@ static int render_rows(run_state *st, rl_error *err)
         display_show_row(st->display, y - j->row_begin, st->row);
         st->rows_done++;
         progress_update(&st->progress, st->rows_done);
-        if (j->opts->interrupt_after > 0 && y + 1 - (j->row_begin + st->first_row) == j->opts->interrupt_after)
-            raise(SIGINT); /* the test hook: as if ctrl-c came during the next row */
+        interrupt_hook(st, y);
     }
     return 0;
 }
 
-static void report(run_state *st, double started, double cpu_started)
+/* --stats=FILE, through a temporary file like the image (or directly to
+ * a stream). */
+static int write_stats_file(const char *path, const run_summary *summary, const render_stats *stats)
+{
+    output_destination d;
+    rl_error err;
+    if (output_destination_open(&d, path, &err) != 0) {
+        rl_error_print(&err, stderr);
+        return -1;
+    }
+    if (stats_write_json(d.file, summary, stats) != 0 || output_destination_commit(&d, &err) != 0) {
+        if (d.file) {
+            rl_error_set(&err, srcloc_file(output_name(path)), "cannot write the statistics");
+            output_destination_discard(&d);
+        }
+        rl_error_print(&err, stderr);
+        return -1;
+    }
+    return 0;
+}
+
+/* Statistics to stderr and --stats=FILE; -1 when the file could not be
+ * written (the picture is kept either way). */
+static int report(run_state *st, double started, double cpu_started)
 {
     job *j = st->job;
     run_summary summary;
     render_stats stats;
-    rl_error err;
     int on_terminal = platform_stderr_is_terminal();
     summary.width = j->settings.width;
     summary.height = j->settings.height;
     summary.rows_total = j->row_end - j->row_begin;
     summary.rows_done = st->rows_done;
+    summary.rows_kept = st->first_row;
     summary.seconds = platform_seconds() - started;
     summary.cpu_seconds = platform_cpu_seconds() - cpu_started;
     summary.interrupted = platform_interrupt_count() != 0;
     render_ctx_stats(st->ctx, &stats);
     if (j->opts->print_stats || (on_terminal && j->opts->progress != 0))
         stats_print(stderr, &summary, &stats);
-    if (j->opts->stats_file && stats_write_json(j->opts->stats_file, &summary, &stats, &err) != 0)
-        rl_error_print(&err, stderr);
+    if (j->opts->stats_file)
+        return write_stats_file(j->opts->stats_file, &summary, &stats);
+    return 0;
+}
+
+static void say_interrupted(const run_state *st, int stream, int total)
+{
+    const char *name = output_name(st->job->opts->output), *signal_name = platform_interrupt_name();
+    if (!stream)
+        fprintf(stderr, "raylab: interrupted: kept %d of %d rows in %s (%s; run again with -c to finish it)\n",
+                st->rows_done, total, name, signal_name);
+    else if (st->job->format == IMAGE_FORMAT_TGA || st->job->format == IMAGE_FORMAT_PPM)
+        fprintf(stderr, "raylab: interrupted: sent %d of %d rows to %s (%s; the header sent said %d)\n",
+                st->rows_done, total, name, signal_name, total);
+    else
+        fprintf(stderr, "raylab: interrupted: sent %d of %d rows to %s, as a complete %d-row image (%s)\n",
+                st->rows_done, total, name, st->rows_done, signal_name);
 }
 
 static int finish_output(run_state *st, rl_error *err)
 {
     job *j = st->job;
-    int total = j->row_end - j->row_begin;
+    int total = j->row_end - j->row_begin, stream = output_is_stream(&st->out);
     if (!st->has_output)
-        return platform_interrupt_count() ? EXIT_RAYLAB_INTERRUPTED : EXIT_RAYLAB_OK;
+        return platform_interrupt_count() ? platform_interrupt_status() : EXIT_RAYLAB_OK;
     if (st->rows_done == 0) {
         output_discard(&st->out);
-        fprintf(stderr, "raylab: interrupted before the first row was finished; %s was not written\n", j->opts->output);
-        return EXIT_RAYLAB_INTERRUPTED;
+        fprintf(stderr, "raylab: interrupted before the first row was finished; %s %s (%s)\n",
+                output_name(j->opts->output), stream ? "got no rows" : "was not written", platform_interrupt_name());
+        return platform_interrupt_status();
     }
     if (output_commit(&st->out, st->rows_done, err) != 0) {
         rl_error_print(err, stderr);
         return EXIT_RAYLAB_ERROR;
     }
     if (st->rows_done < total) {
-        fprintf(stderr, "raylab: interrupted: kept %d of %d rows in %s (run again with -c to finish it)\n",
-                st->rows_done, total, j->opts->output);
-        return EXIT_RAYLAB_INTERRUPTED;
+        say_interrupted(st, stream, total);
+        return platform_interrupt_status();
     }
     return EXIT_RAYLAB_OK;
 }
@@ -289,28 +418,29 @@ static int run_job(job *j, rl_error *err)
                         err) != 0)
             goto failed;
         st.has_output = 1;
-        platform_interrupt_set_temp(st.out.temp);
         if (j->opts->resume && resume_rows(&st, err, &complete) != 0)
             goto failed;
         if (complete) {
             output_discard(&st.out);
             fprintf(stderr, "raylab: %s is already complete\n", j->opts->output);
-            status = EXIT_RAYLAB_OK;
+            status = report(&st, started, cpu_started) == 0 ? EXIT_RAYLAB_OK : EXIT_RAYLAB_ERROR;
             goto done;
         }
     }
     if (open_display(&st, err) != 0)
         goto failed;
     progress_start(&st.progress, j->opts->progress > 0 || (j->opts->progress < 0 && platform_stderr_is_terminal()),
-                   j->row_end - j->row_begin);
+                   j->row_end - j->row_begin, st.rows_done);
+    /* The first signal's notice starts a line of its own. */
+    platform_interrupt_set_notice(st.progress.enabled ? 2 : 1);
     if (render_rows(&st, err) != 0)
         goto failed;
     /* Everything shown is on the screen before the image is in place. */
     display_sync(st.display);
     progress_finish(&st.progress);
     status = finish_output(&st, err);
-    platform_interrupt_set_temp(NULL);
-    report(&st, started, cpu_started);
+    if (report(&st, started, cpu_started) != 0 && status == EXIT_RAYLAB_OK)
+        status = EXIT_RAYLAB_ERROR;
     if (st.display) {
         if (j->opts->display_wait && !platform_interrupt_count() && platform_stderr_is_terminal())
             fprintf(stderr, "raylab: done; press a key in the window (or close it) to exit\n");
@@ -319,12 +449,12 @@ static int run_job(job *j, rl_error *err)
     }
     goto done;
 failed:
+    progress_finish(&st.progress);
     rl_error_print(err, stderr);
     if (st.has_output)
         output_discard(&st.out);
     display_close(st.display);
 done:
-    platform_interrupt_set_temp(NULL);
     render_ctx_free(st.ctx);
     free(st.row);
     return status;

@@ -389,7 +389,8 @@ static int iff_check_body_size(const iff_reader *reader, rl_error *err)
     unsigned long long capacity =
         reader->bmhd.compression == IFF_COMPRESSION_BYTERUN1 ? available * 64 : available;
     unsigned long long rows = capacity / row;
-    if (rows >= (unsigned long long)reader->base.height)
+    /* -c reads what whole rows there are and continues after them. */
+    if (rows >= (unsigned long long)reader->base.height || reader->base.partial)
         return 0;
     if (reader->bmhd.compression == IFF_COMPRESSION_BYTERUN1)
         rl_error_set(err, srcloc_file(source->name),
@@ -429,11 +430,17 @@ static int iff_reader_open(image_reader *base, rl_error *err)
     return 0;
 }
 
-static void iff_error_short_body(const iff_reader *reader, rl_error *err)
+static void iff_error_short_body(iff_reader *reader, rl_error *err)
 {
-    rl_error_set(err, srcloc_file(reader->base.source.name), "%sthe BODY chunk ends after %d of %d rows",
-                 iff_body_truncated(reader) ? "the file is truncated: " : "", reader->base.rows_read,
-                 reader->base.height);
+    reader->base.truncated = 1;
+    if (reader->base.partial)
+        rl_error_set(err, srcloc_file(reader->base.source.name),
+                     "the file is truncated at row %d: its BODY chunk holds %d whole rows of the %d its header says",
+                     reader->base.rows_read, reader->base.rows_read, reader->base.height);
+    else
+        rl_error_set(err, srcloc_file(reader->base.source.name), "%sthe BODY chunk ends after %d of %d rows",
+                     iff_body_truncated(reader) ? "the file is truncated: " : "", reader->base.rows_read,
+                     reader->base.height);
 }
 
 static int iff_read_planes(iff_reader *reader, rl_error *err)

@@ -395,7 +395,7 @@ static int choose_format(image_source *source, image_format *format, rl_error *e
     return 0;
 }
 
-static image_reader *open_reader(image_source *source, image_format format, rl_error *err)
+static image_reader *open_reader(image_source *source, image_format format, int partial, rl_error *err)
 {
     const image_codec *codec;
     image_reader *reader;
@@ -414,6 +414,7 @@ static image_reader *open_reader(image_source *source, image_format format, rl_e
     }
     reader->codec = codec;
     reader->source = *source;
+    reader->partial = partial;
     if (codec->reader_open(reader, err) != 0) {
         codec->reader_release(reader);
         free(reader);
@@ -422,16 +423,26 @@ static image_reader *open_reader(image_source *source, image_format format, rl_e
     return reader;
 }
 
-image_reader *image_reader_open_file(const char *path, image_format format, rl_error *err)
+static image_reader *open_file(const char *path, image_format format, int partial, rl_error *err)
 {
     image_source source;
     image_reader *reader;
     if (image_source_open_file(&source, path, err) != 0)
         return NULL;
-    reader = open_reader(&source, format, err);
+    reader = open_reader(&source, format, partial, err);
     if (!reader)
         image_source_close(&source);
     return reader;
+}
+
+image_reader *image_reader_open_file(const char *path, image_format format, rl_error *err)
+{
+    return open_file(path, format, 0, err);
+}
+
+image_reader *image_reader_open_partial(const char *path, image_format format, rl_error *err)
+{
+    return open_file(path, format, 1, err);
 }
 
 image_reader *image_reader_open_memory(const unsigned char *data, size_t size, image_format format,
@@ -439,7 +450,7 @@ image_reader *image_reader_open_memory(const unsigned char *data, size_t size, i
 {
     image_source source;
     image_source_memory(&source, data, size, name);
-    return open_reader(&source, format, err);
+    return open_reader(&source, format, 0, err);
 }
 
 int image_reader_width(const image_reader *reader) { return reader->width; }
@@ -455,11 +466,14 @@ int image_reader_read_row(image_reader *reader, unsigned char *rgb, rl_error *er
                      reader->height);
         return -1;
     }
+    reader->truncated = 0;
     if (reader->codec->reader_read_row(reader, rgb, err) != 0)
         return -1;
     reader->rows_read++;
     return 0;
 }
+
+int image_reader_truncated(const image_reader *reader) { return reader->truncated; }
 
 void image_reader_close(image_reader *reader)
 {

@@ -67,6 +67,8 @@ struct image_reader {
     image_source source;
     int width, height;
     int rows_read;
+    int partial;   /* opened by image_reader_open_partial: short data is allowed */
+    int truncated; /* set by a codec when a row fails because the data ended */
 };
 
 /* Writes to the sink; on failure fills err with "cannot write ..." and the

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "geom/shape.h"
+#include "platform/platform.h"
 
 /* ---- errors ---- */
 
@@ -632,12 +633,38 @@ static void scene_rule(parser *p)
         parse_error(p, p->tok.loc, "the scene has no Light section (a scene needs at least one light-source, 4.10)");
 }
 
+/* A byte-order mark: UTF-8's is skipped (many Windows editors write one);
+ * UTF-16 and UTF-32 text is refused with what to do about it. Returns the
+ * bytes to skip, or -1 with err filled. */
+static int byte_order_mark(const char *name, const char *text, size_t size, rl_error *err)
+{
+    const unsigned char *b = (const unsigned char *)text;
+    const char *encoding = NULL;
+    if (size >= 3 && b[0] == 0xEF && b[1] == 0xBB && b[2] == 0xBF)
+        return 3;
+    if (size >= 4 && ((b[0] == 0xFF && b[1] == 0xFE && b[2] == 0 && b[3] == 0) ||
+                      (b[0] == 0 && b[1] == 0 && b[2] == 0xFE && b[3] == 0xFF)))
+        encoding = "UTF-32";
+    else if (size >= 2 && ((b[0] == 0xFF && b[1] == 0xFE) || (b[0] == 0xFE && b[1] == 0xFF)))
+        encoding = "UTF-16";
+    if (!encoding)
+        return 0;
+    rl_error_set(err, srcloc_make(name, 1, 1), "this file is %s; save it as UTF-8 or ASCII", encoding);
+    return -1;
+}
+
 int scene_parse_text(const char *name, const char *text, size_t size, scene **out, rl_diagnostics *diag,
                      rl_error *err)
 {
-    parser *p = calloc(1, sizeof *p);
+    parser *p;
     texture *hardcoded;
+    int skip = byte_order_mark(name, text, size, err);
     *out = NULL;
+    if (skip < 0)
+        return -1;
+    text += skip;
+    size -= (size_t)skip;
+    p = calloc(1, sizeof *p);
     if (!p) {
         rl_error_set(err, srcloc_file(name), "out of memory");
         return -1;
@@ -674,8 +701,16 @@ static char *read_scene_file(const char *path, size_t *size, rl_error *err)
     FILE *f = fopen(path, "rb");
     char *data = NULL;
     size_t used = 0, capacity = 0;
+    unsigned long long file_size;
     if (!f) {
         rl_error_set(err, srcloc_file(path), "cannot open the scene file: %s", strerror(errno));
+        return NULL;
+    }
+    /* The limit is checked before reading (a pipe has no size: its bytes
+     * are counted as they come). */
+    if (platform_regular_file_size(f, &file_size) == 0 && file_size > (unsigned long long)PARSER_MAX_FILE_SIZE) {
+        rl_error_set(err, srcloc_file(path), "the scene file is larger than %ld bytes", PARSER_MAX_FILE_SIZE);
+        fclose(f);
         return NULL;
     }
     for (;;) {

@@ -86,6 +86,9 @@ void scene_free(scene *s)
     }
     for (i = 0; i < s->string_count; i++)
         free(s->strings[i]);
+    for (i = 0; i < s->input_file_count; i++)
+        free(s->input_files[i]);
+    free(s->input_files);
     free(s->all_objects);
     free(s->objects);
     free(s->lights);
@@ -160,6 +163,21 @@ const char *scene_keep_string(scene *s, const char *text)
     return copy;
 }
 
+int scene_add_input_file(scene *s, const char *path)
+{
+    char *copy;
+    char **grown = rl_grow_array(s->input_files, &s->input_file_capacity, s->input_file_count + 1,
+                                 sizeof *s->input_files);
+    if (!grown)
+        return -1;
+    s->input_files = grown;
+    copy = rl_strdup(path);
+    if (!copy)
+        return -1;
+    s->input_files[s->input_file_count++] = copy;
+    return 0;
+}
+
 /* 4.4.11.1: file names are used as written (case-sensitive where the system
  * is). A relative name that is not found from the current directory is
  * tried beside the scene file, so scenes render from any directory. */
@@ -216,6 +234,14 @@ const raster *scene_load_image(scene *s, const char *path, image_format format, 
     }
     if (image_read_file(chosen, format, &entry->raster, &read_error) != 0) {
         rl_error_set(err, loc, "cannot use image '%s': %s", path, read_error.message);
+        free(entry->path);
+        free(entry);
+        free(beside);
+        return NULL;
+    }
+    if (scene_add_input_file(s, chosen) != 0) {
+        rl_error_set(err, loc, "out of memory loading image '%s'", path);
+        raster_free(&entry->raster);
         free(entry->path);
         free(entry);
         free(beside);

@@ -8,3 +8,19 @@ raylab_add_shell_test(cli.stats test_stats.sh)
 raylab_add_shell_test(cli.atomic test_atomic.sh)
 raylab_add_shell_test(cli.extreme_settings test_extreme_settings.sh)
 raylab_add_shell_test(cli.image_maps test_image_maps.sh)
+raylab_add_shell_test(cli.output_kinds test_output_kinds.sh)
+raylab_add_shell_test(cli.never_input test_never_input.sh)
+raylab_add_shell_test(cli.signals test_signals.sh)
+raylab_add_shell_test(cli.scene_input test_scene_input.sh)
+raylab_add_shell_test(cli.resume test_resume.sh)
+# Every allocation of a small render failing in turn: a preloaded allocator
+# (glibc's __libc_malloc), so not under the sanitizers (which replace
+# malloc themselves) nor under an emulator.
+include(CheckFunctionExists)
+check_function_exists(__libc_malloc RAYLAB_HAVE_LIBC_MALLOC)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND RAYLAB_HAVE_LIBC_MALLOC AND NOT RAYLAB_SANITIZE
+   AND NOT CMAKE_CROSSCOMPILING_EMULATOR)
+  add_library(raylab_fail_alloc MODULE fail_alloc.c)
+  target_compile_options(raylab_fail_alloc PRIVATE -Wall -Wextra)
+  raylab_add_shell_test(cli.alloc_failures test_alloc_failures.sh $<TARGET_FILE:raylab_fail_alloc>)
+endif()

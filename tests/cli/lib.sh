@@ -61,3 +61,13 @@ ppm_pixels() {
 to_ppm() {
   "$RAYLAB_TOOLS_DIR/rl-convert" "$1" "$2" ppm >/dev/null 2>&1
 }
+
+# expect_first_rows IMAGE FULL.ppm WIDTH ROWS WHAT: IMAGE (any format RayLab
+# reads) is WIDTH x ROWS and holds exactly the first ROWS rows of FULL.ppm.
+expect_first_rows() {
+  to_ppm "$1" "$work/first.ppm" || { fail "$5: $1 is not a readable image"; return; }
+  [ "$(sed -n 2p "$work/first.ppm")" = "$3 $4" ] || fail "$5: $1 is $(sed -n 2p "$work/first.ppm"), expected $3 $4"
+  ppm_pixels "$work/first.ppm" >"$work/first.raw"
+  ppm_pixels "$2" | head -c $(($3 * 3 * $4)) >"$work/want.raw"
+  cmp -s "$work/first.raw" "$work/want.raw" || fail "$5: the $4 rows kept differ from the full render's first rows"
+}

@@ -62,6 +62,20 @@ expect_status 2 "$RAYLAB" -i"$demo" --rows=5:2 -fnone
 expect_stderr "--rows=5:2 is empty"
 expect_status 2 "$RAYLAB" -i"$demo" --rows=0:241 -fnone
 expect_stderr "goes past the picture's 240 rows"
+# every flag at most once (docs/limits.md), the switches too
+for pair in "--quiet --quiet:--progress and --quiet may be given once, and not both" \
+  "--progress --quiet:--progress and --quiet may be given once, and not both" \
+  "--stats --stats:--stats is given more than once" "--no-wait --no-wait:--no-wait is given more than once" \
+  "--stats=a.json --stats=b.json:--stats=FILE is given more than once" "-l -l:-l is given more than once" \
+  "--weight-cutoff=0.1 --weight-cutoff=0.2:--weight-cutoff is given more than once"; do
+  expect_status 2 "$RAYLAB" -i"$demo" -fnone ${pair%%:*}
+  expect_stderr "${pair#*:}"
+done
+# --quiet hides the progress line and the statistics a terminal would get;
+# --stats asks for them outright, and wins
+expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -fnone --stats --quiet
+expect_stderr "camera rays                 48  (1.00 per pixel)"
+grep -q "row " "$work/err" && fail "--quiet showed the progress line"
 # sizes a format cannot store are refused before rendering (TGA, IFF: 65535)
 expect_status 1 "$RAYLAB" -i"$demo" -w70000 -h1 -obig.tga
 expect_stderr "too large for tga"

@@ -13,11 +13,7 @@ for f in $formats; do
     rm -f part.$f
     expect_status 130 "$RAYLAB" -i"$scene" -opart.$f -w64 -h48 -ar2 --quiet --interrupt-after=$n
     expect_stderr "interrupted: kept $n of 48 rows in part.$f"
-    to_ppm part.$f part.ppm || { fail "$f: the interrupted file ($n rows) is not readable"; continue; }
-    [ "$(sed -n 2p part.ppm)" = "64 $n" ] || fail "$f: interrupted file is $(sed -n 2p part.ppm), expected 64 $n"
-    ppm_pixels part.ppm >got.raw
-    ppm_pixels full.ppm | head -c $((64 * 3 * n)) >want.raw
-    cmp -s got.raw want.raw || fail "$f: the $n kept rows differ from the full render's first rows"
+    expect_first_rows part.$f full.ppm 64 $n "$f, interrupted after $n rows"
     # -c continues it into the same file, byte-identical to the full render
     expect_status 0 "$RAYLAB" -i"$scene" -opart.$f -w64 -h48 -ar2 --quiet -c
     cmp -s part.$f full.$f || fail "$f: resumed after $n rows, the file differs from an uninterrupted render"

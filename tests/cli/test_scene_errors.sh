@@ -18,12 +18,12 @@ expect_stderr "neg.rl:1:16: error: the sphere's radius must be greater than 0, n
 # an output directory that does not exist is an error before rendering
 expect_status 1 "$RAYLAB" -i"$scenes/demo1.rl" -onodir/x.tga
 expect_stderr "cannot create the output file"
-# the output is a directory: said before rendering, or (the ISO C platform
-# layer cannot tell a directory) when the image cannot be put in its place
+# the output is a directory: said before rendering (the ISO C platform
+# layer cannot tell a directory, but cannot open it for update either)
 mkdir adir
 expect_status 1 "$RAYLAB" -i"$scenes/demo1.rl" -oadir
 if [ "${RAYLAB_PLATFORM:-posix}" = iso ]; then
-  expect_stderr "adir: error: cannot put the finished image in place"
+  expect_stderr "adir: error: cannot create the output file"
   [ "$(ls -A | grep -c raylab-)" = 0 ] || fail "a temporary file was left: $(ls -A | grep raylab-)"
 else
   expect_stderr "adir: error: the output is a directory"

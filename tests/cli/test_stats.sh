@@ -19,4 +19,21 @@ expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -fnone --stats
 expect_stderr "camera rays              76800  (1.00 per pixel)"
 expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -fnone --progress
 expect_stderr "row 240/240  100.0%"
+# an unwritable statistics file is an error before the first ray (no
+# progress line was ever drawn), and no picture is written
+expect_status 1 "$RAYLAB" -i"$scenes/demo1.rl" -opic.tga -w2000 -h1500 -ar4 -at0 --progress --stats=no/such/dir/x.json
+expect_stderr "no/such/dir/x.json: error: cannot create the statistics file: No such file or directory"
+grep -q "row " "$work/err" && fail "the render started before the statistics file was checked"
+[ ! -e pic.tga ] || fail "pic.tga was written though the statistics could not be"
+expect_status 1 "$RAYLAB" -i"$scenes/demo1.rl" -fnone --stats=.
+if [ "${RAYLAB_PLATFORM:-posix}" = iso ]; then # (it cannot tell a directory)
+  expect_stderr ".: error: cannot create the statistics file"
+else
+  expect_stderr ".: error: the statistics file is a directory"
+fi
+# it replaces an earlier file in one step, like the picture
+printf 'old' >s.json
+expect_status 0 "$RAYLAB" -i"$scenes/demo1.rl" -fnone -w4 -h3 --stats=s.json
+grep -q '"rows_done": 3,' s.json || fail "s.json was not replaced"
+[ "$(ls -A | grep -c raylab-)" = 0 ] || fail "temporary files left: $(ls -A | grep raylab-)"
 finish
