@@ -1,6 +1,7 @@
 /* The command line of 3.2: each flag with its argument attached (-w320),
  * in any order, overriding the scene's Globals; plus our additions (-c,
- * --rows, --stats, --progress, --help, --version). */
+ * --rows, --stats, --progress, --check, --help, --version, "-" for the
+ * standard streams). */
 #ifndef RAYLAB_OPTIONS_H
 #define RAYLAB_OPTIONS_H
 
@@ -36,6 +37,7 @@ typedef struct options {
     int has_quickscan, quickscan; /* -q (1) or -t (0) */
     int list_displays;            /* -l */
     int help, version;            /* --help, --version */
+    int check;                    /* --check: read and prepare the scene, write nothing */
     int resume;                   /* -c: continue an interrupted render */
     int has_rows, row_begin, row_end; /* --rows=A:B, rows A to B-1 */
     const char *stats_file;       /* --stats=FILE (JSON) */

@@ -16,7 +16,10 @@
 /* The largest scene file read (bytes). */
 #define PARSER_MAX_FILE_SIZE (1L << 30)
 
-/* Parses a whole scene. On success returns 0 and *out owns the scene; on
+/* How messages name the scene read from standard input (path "-"). */
+#define PARSER_STDIN_NAME "<stdin>"
+
+/* Parses a whole scene; path "-" reads standard input. On success returns 0 and *out owns the scene; on
  * failure returns -1, fills err, and *out is NULL. Warnings go to diag
  * (which may be NULL). */
 int scene_parse_file(const char *path, scene **out, rl_diagnostics *diag, rl_error *err);

@@ -48,6 +48,11 @@ void render_ctx_free(render_ctx *ctx);
  * Returns 0, or -1 with err when out of memory. */
 int render_row(render_ctx *ctx, int y, unsigned char *rgb_out, rl_error *err);
 
+/* Called after each pixel of a row is done (progress within a slow row);
+ * it must not touch the render. NULL (the default) for none. */
+typedef void (*render_pixel_hook)(void *user, int y, int x);
+void render_ctx_set_pixel_hook(render_ctx *ctx, render_pixel_hook hook, void *user);
+
 /* Counters so far (intersection tests are gathered when called). */
 void render_ctx_stats(render_ctx *ctx, render_stats *out);
 

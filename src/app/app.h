@@ -64,16 +64,28 @@ void output_discard(output_file *o);
 int output_is_stream(const output_file *o);
 
 /* ---- progress and statistics ---- */
+/* The progress line on stderr (docs/output.md): rows, the pixel within a
+ * slow row, percent, elapsed and estimated time, cut to the terminal's
+ * width so that it never wraps. */
 typedef struct progress {
     int enabled;
-    double start, last_shown;
-    int rows_total;
+    double start, last_shown, interval;
+    int rows_total, rows_done;
     int rows_before; /* rows already in the output (-c): not this run's */
+    int row_width;   /* pixels a row */
+    size_t shown_length;
 } progress;
 
 /* rows_before: rows kept from an earlier run (-c), left out of the estimate. */
-void progress_start(progress *p, int enabled, int rows_total, int rows_before);
+void progress_start(progress *p, int enabled, int rows_total, int rows_before, int row_width);
+/* After each row: redrawn at most every 0.2 s (and at the last row). */
 void progress_update(progress *p, int rows_done);
+/* A render_pixel_hook (user: the progress): within a slow row, the line
+ * is redrawn with the pixel count once 0.2 s have passed. */
+void progress_pixel(void *user, int y, int x);
+void progress_draw(progress *p, int pixels);
+/* Draws the final state and ends the line (completed, interrupted or
+ * failed alike). */
 void progress_finish(progress *p);
 
 typedef struct run_summary {

@@ -78,20 +78,32 @@ static int rows_value(options *o, const char *text, char *message, size_t size)
     return 0;
 }
 
-/* One flag that takes a value: its name, and where "given" is kept. */
+/* One flag that takes a value: its name, where "given" is kept, what
+ * the value is and an example of it (for "needs a value" messages). */
 typedef struct value_flag {
     const char *name;
     int kind;
+    const char *what, *example;
 } value_flag;
 
 enum { F_INPUT, F_OUTPUT, F_FORMAT, F_WIDTH, F_HEIGHT, F_DISPLAY, F_RECDEPTH, F_AA_LEVEL, F_AA_THRESHOLD, F_AA_JITTER };
 
 /* Longest names first, so "-ar" is not read as "-a" + "r". */
 static const value_flag value_flags[] = {
-    {"-ar", F_AA_LEVEL}, {"-at", F_AA_THRESHOLD}, {"-aj", F_AA_JITTER}, {"-i", F_INPUT},
-    {"-o", F_OUTPUT},    {"-f", F_FORMAT},        {"-w", F_WIDTH},      {"-h", F_HEIGHT},
-    {"-d", F_DISPLAY},   {"-r", F_RECDEPTH},
+    {"-ar", F_AA_LEVEL, "the anti-aliasing level", "-ar2"},
+    {"-at", F_AA_THRESHOLD, "the anti-aliasing threshold", "-at0.1"},
+    {"-aj", F_AA_JITTER, "the anti-aliasing jitter", "-aj0.5"},
+    {"-i", F_INPUT, "the scene file", "-iscene.rl (or -i- for standard input)"},
+    {"-o", F_OUTPUT, "the output file", "-oout.tga (or -o- for standard output)"},
+    {"-f", F_FORMAT, "the format", "-ftga"},
+    {"-w", F_WIDTH, "the picture width", "-w320"},
+    {"-h", F_HEIGHT, "the picture height", "-h240"},
+    {"-d", F_DISPLAY, "the display mode", "-d1"},
+    {"-r", F_RECDEPTH, "the recursion depth", "-r5"},
 };
+
+/* -h alone, or -help, is most likely a wish for help. */
+static const char *help_hint(const value_flag *f) { return f->kind == F_HEIGHT ? "; for help, use --help" : ""; }
 
 static int *given_flag(options *o, int kind, int *has_input, int *has_output)
 {
@@ -159,15 +171,17 @@ static int value_argument(options *o, const char *arg, const char *next, int *ha
         int *given;
         if (strncmp(arg, f->name, n) != 0)
             continue;
+        if (f->kind == F_HEIGHT && strcmp(arg, "-help") == 0)
+            return fail(message, size, "unknown flag '-help': use --help");
         given = given_flag(o, f->kind, has_input, has_output);
         if (*given)
             return fail(message, size, "%s is given more than once", f->name);
         if (arg[n] == '\0') {
             if (next && next[0] != '-')
-                return fail(message, size, "%s needs its value attached with no space, e.g. %s%s (3.2)", f->name,
-                            f->name, next);
-            return fail(message, size, "%s needs a value attached, e.g. %s", f->name,
-                        f->kind == F_INPUT ? "-iscene.rl" : f->kind == F_OUTPUT ? "-oout.tga" : "-w320");
+                return fail(message, size, "%s needs its value attached with no space, e.g. %s%s (3.2)%s", f->name,
+                            f->name, next, help_hint(f));
+            return fail(message, size, "%s needs %s attached, e.g. %s%s", f->name, f->what, f->example,
+                        help_hint(f));
         }
         *given = 1;
         return set_value(o, f->kind, f->name, arg + n, message, size);
@@ -224,6 +238,8 @@ static int switch_argument(options *o, const char *arg, char *message, size_t si
         return once(&o->resume, "-c", message, size);
     } else if (strcmp(arg, "--help") == 0) {
         return once(&o->help, "--help", message, size);
+    } else if (strcmp(arg, "--check") == 0) {
+        return once(&o->check, "--check", message, size);
     } else if (strcmp(arg, "--version") == 0) {
         return once(&o->version, "--version", message, size);
     } else if (strncmp(arg, "--rows=", 7) == 0) {
@@ -252,6 +268,10 @@ static int switch_argument(options *o, const char *arg, char *message, size_t si
         if (once(&o->has_weight_cutoff, "--weight-cutoff", message, size) != 0)
             return -1;
         return number_value("--weight-cutoff", arg + 16, 0.0, 1.0, &o->weight_cutoff, message, size);
+    } else if (strcmp(arg, "--rows") == 0 || strcmp(arg, "--interrupt-after") == 0 ||
+               strcmp(arg, "--weight-cutoff") == 0) {
+        return fail(message, size, "%s needs a value after '=', e.g. %s", arg,
+                    arg[2] == 'r' ? "--rows=0:120" : arg[2] == 'i' ? "--interrupt-after=10" : "--weight-cutoff=0.01");
     } else if (arg[1] == 'q' || arg[1] == 't' || arg[1] == 'l' || arg[1] == 'c') {
         return fail(message, size, "-%c takes no value: '%s'", arg[1], arg);
     } else {
@@ -283,6 +303,8 @@ int options_parse(options *o, int argc, char **argv, char *message, size_t size)
         return fail(message, size, "no scene given: -i<scene file> is required (raylab --help)");
     if (o->resume && !o->output)
         return fail(message, size, "-c continues an interrupted render into its output: give -o<file>");
+    if (o->check && o->resume)
+        return fail(message, size, "--check writes nothing, so it cannot continue a render (-c)");
     return 0;
 }
 
@@ -291,7 +313,7 @@ void options_print_help(FILE *out)
     fputs("usage: raylab -i<scene.rl> [-o<image>] [flags]\n"
           "Renders a RayLab scene. A flag's value is attached to it (-w320, not -w 320).\n"
           "\n"
-          "  -i<file>     the scene to render (required)\n"
+          "  -i<file>     the scene to render (required); -i- reads it from standard input\n"
           "  -o<file>     the output image (required unless the format is none); -o- writes\n"
           "               to standard output; a device, FIFO or socket is written directly\n"
           "  -f<format>   iff (24-bit compressed ILBM, the default), tga, ppm, png or none;\n"
@@ -311,6 +333,8 @@ void options_print_help(FILE *out)
           "  --stats      print statistics at the end; --stats=FILE writes them as JSON\n"
           "  --progress   show progress even when stderr is not a terminal; --quiet: never\n"
           "  --no-wait    do not wait for a key at the end when a display is open\n"
+          "  --check      read and prepare the scene (image maps too), report every warning\n"
+          "               and error as a render would, write nothing; exit 0 or 1\n"
           "  --help       this text;  --version  the version\n"
           "\n"
           "ctrl-c (or SIGTERM, SIGHUP) stops after the current row and keeps the rows finished\n"

@@ -1,18 +1,35 @@
 /* Progress on a terminal and statistics at the end, like POV-Ray's. */
 #include "app/app.h"
 
+#include <stdlib.h>
+#include <string.h>
+
 
 #include "geom/shape.h"
 #include "platform/platform.h"
 
-void progress_start(progress *p, int enabled, int rows_total, int rows_before)
+/* How often the line may be redrawn, in seconds: 0.2, or
+ * RAYLAB_PROGRESS_INTERVAL (the tests set 0 to see every update). */
+static double progress_interval(void)
 {
+    const char *text = getenv("RAYLAB_PROGRESS_INTERVAL");
+    double interval = text ? strtod(text, NULL) : 0.2;
+    return interval >= 0.0 && interval <= 60.0 ? interval : 0.2;
+}
+
+void progress_start(progress *p, int enabled, int rows_total, int rows_before, int row_width)
+{
+    memset(p, 0, sizeof *p);
     p->enabled = enabled;
     p->start = platform_seconds();
     p->last_shown = -1.0;
+    p->interval = progress_interval();
     p->rows_total = rows_total;
     p->rows_before = rows_before;
-    progress_update(p, rows_before);
+    p->rows_done = rows_before;
+    p->row_width = row_width;
+    if (enabled)
+        progress_draw(p, 0);
 }
 
 static void format_duration(double seconds, char *buffer, size_t size)
@@ -30,31 +47,108 @@ static void format_duration(double seconds, char *buffer, size_t size)
         snprintf(buffer, size, "%ld:%02ld", s / 60, s % 60);
 }
 
-void progress_update(progress *p, int rows_done)
+/* The parts of the line, in the order shown; when the line would not fit
+ * the terminal, parts go in the order of their rank (elapsed first) until
+ * it does, and the row count is cut last (docs/output.md). */
+enum { PART_ROW, PART_PIXEL, PART_PERCENT, PART_ELAPSED, PART_LEFT, PART_COUNT };
+static const int part_rank[PART_COUNT] = {0, 1, 3, 4, 2};
+
+static void progress_parts(const progress *p, int pixels, double now, char part[PART_COUNT][48])
 {
-    double now, elapsed;
+    double elapsed = now - p->start, row_part = p->row_width > 0 ? (double)pixels / p->row_width : 0.0;
+    double done = p->rows_done + row_part, done_now = done - p->rows_before;
     char spent[32], left[32];
-    if (!p->enabled)
-        return;
-    now = platform_seconds();
-    if (rows_done < p->rows_total && p->last_shown >= 0.0 && now - p->last_shown < 0.2)
-        return;
-    p->last_shown = now;
-    elapsed = now - p->start;
     format_duration(elapsed, spent, sizeof spent);
-    if (rows_done > p->rows_before)
-        format_duration(elapsed / (rows_done - p->rows_before) * (p->rows_total - rows_done), left, sizeof left);
+    if (done_now > 0.0)
+        format_duration(elapsed / done_now * (p->rows_total - done), left, sizeof left);
     else
         snprintf(left, sizeof left, "?");
-    fprintf(stderr, "\rrow %d/%d  %5.1f%%  elapsed %s  left %s   ", rows_done, p->rows_total,
-            p->rows_total ? 100.0 * rows_done / p->rows_total : 100.0, spent, left);
+    snprintf(part[PART_ROW], sizeof part[0], "row %d/%d", p->rows_done, p->rows_total);
+    part[PART_PIXEL][0] = '\0';
+    if (pixels > 0 && p->rows_done < p->rows_total)
+        snprintf(part[PART_PIXEL], sizeof part[0], "px %d/%d", pixels, p->row_width);
+    snprintf(part[PART_PERCENT], sizeof part[0], "%.1f%%", p->rows_total ? 100.0 * done / p->rows_total : 100.0);
+    snprintf(part[PART_ELAPSED], sizeof part[0], "elapsed %s", spent);
+    snprintf(part[PART_LEFT], sizeof part[0], "left %s", left);
+}
+
+static size_t join_parts(char part[PART_COUNT][48], const int *shown, char *line, size_t size)
+{
+    size_t length = 0;
+    int i;
+    line[0] = '\0';
+    for (i = 0; i < PART_COUNT; i++) {
+        if (!shown[i] || !part[i][0])
+            continue;
+        length += (size_t)snprintf(line + length, size - length, "%s%s", length ? "  " : "", part[i]);
+    }
+    return length;
+}
+
+/* One line that fits `limit` columns. */
+static size_t progress_line(char part[PART_COUNT][48], size_t limit, char *line, size_t size)
+{
+    int shown[PART_COUNT] = {1, 1, 1, 1, 1}, rank, i;
+    size_t length = join_parts(part, shown, line, size);
+    for (rank = PART_COUNT - 1; rank > 0 && length > limit; rank--) {
+        for (i = 0; i < PART_COUNT; i++)
+            if (part_rank[i] == rank)
+                shown[i] = 0;
+        length = join_parts(part, shown, line, size);
+    }
+    if (length > limit) {
+        line[limit] = '\0';
+        length = limit;
+    }
+    return length;
+}
+
+void progress_draw(progress *p, int pixels)
+{
+    char part[PART_COUNT][48], line[300];
+    double now = platform_seconds();
+    int columns = platform_stderr_columns();
+    /* One column short of the width: a line that reaches the last column
+     * wraps on some terminals. */
+    size_t limit = columns > 1 ? (size_t)columns - 1 : 1, length, pad;
+    if (limit > sizeof line - 1)
+        limit = sizeof line - 1;
+    p->last_shown = now;
+    progress_parts(p, pixels, now, part);
+    length = progress_line(part, limit, line, sizeof line);
+    pad = p->shown_length > length ? p->shown_length - length : 0;
+    if (length + pad > limit)
+        pad = limit - length;
+    fprintf(stderr, "\r%s%*s", line, (int)pad, "");
+    p->shown_length = length;
     fflush(stderr);
+}
+
+void progress_update(progress *p, int rows_done)
+{
+    if (!p->enabled)
+        return;
+    p->rows_done = rows_done;
+    if (rows_done < p->rows_total && platform_seconds() - p->last_shown < p->interval)
+        return;
+    progress_draw(p, 0);
+}
+
+void progress_pixel(void *user, int y, int x)
+{
+    progress *p = user;
+    (void)y;
+    if (platform_seconds() - p->last_shown >= p->interval)
+        progress_draw(p, x + 1);
 }
 
 void progress_finish(progress *p)
 {
-    if (p->enabled)
-        fputc('\n', stderr);
+    if (!p->enabled)
+        return;
+    progress_draw(p, 0);
+    fputc('\n', stderr);
+    p->enabled = 0;
 }
 
 static const char *const kind_names[SHAPE_KIND_COUNT] = {"sphere", "ellipsoid", "plane", "box", "triangle",

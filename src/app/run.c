@@ -102,8 +102,9 @@ static int check_not_an_input(const job *j, const char *path, rl_error *err)
     same = strcmp(j->opts->input, "-") == 0 ? platform_same_file_as_stdin(path)
                                               : platform_same_file(path, j->opts->input);
     if (same) {
-        rl_error_set(err, srcloc_file(path), "this is the scene file %s: writing it would destroy the scene",
-                     j->opts->input);
+        rl_error_set(err, srcloc_file(path), "this is the scene file%s%s: writing it would destroy the scene",
+                     strcmp(j->opts->input, "-") == 0 ? " (standard input reads it)" : " ",
+                     strcmp(j->opts->input, "-") == 0 ? "" : j->opts->input);
         return -1;
     }
     for (i = 0; i < s->input_file_count; i++) {
@@ -137,32 +138,35 @@ static int check_output(job *j, rl_error *err, int *status)
 {
     long max_side;
     int height = j->row_end - j->row_begin;
+    const char *output = j->opts->output ? j->opts->output : "raylab";
     *status = EXIT_RAYLAB_USAGE;
     if (j->format == IMAGE_FORMAT_NONE)
         return check_stats_file(j, err, status);
-    if (!j->opts->output) {
+    if (!j->opts->output && !j->opts->check) { /* --check needs no output */
         rl_error_set(err, srcloc_file("raylab"), "no output file: give -o<file>, or -fnone to render without one");
         return -1;
     }
-    if (check_not_an_input(j, j->opts->output, err) != 0)
+    if (j->opts->output && check_not_an_input(j, j->opts->output, err) != 0)
         return -1;
     *status = EXIT_RAYLAB_ERROR;
     if (!image_format_available(j->format)) {
-        rl_error_set(err, srcloc_file(output_name(j->opts->output)),
+        rl_error_set(err, srcloc_file(output_name(output)),
                      "%s output is not available in this build: rebuild RayLab with libpng-dev installed",
                      image_format_name(j->format));
         return -1;
     }
     max_side = image_format_max_dimension(j->format);
     if (j->settings.width > max_side || height > max_side) {
-        rl_error_set(err, srcloc_file(output_name(j->opts->output)),
+        rl_error_set(err, srcloc_file(output_name(output)),
                      "a %d x %d picture is too large for %s, which stores at most %ld pixels a side",
                      j->settings.width, height, image_format_name(j->format), max_side);
         return -1;
     }
-    if (output_destination_check(j->opts->output, "the output", j->opts->resume, err, status) != 0)
-        return -1;
-    warn_format_disagreement(j);
+    if (j->opts->output) {
+        if (output_destination_check(j->opts->output, "the output", j->opts->resume, err, status) != 0)
+            return -1;
+        warn_format_disagreement(j);
+    }
     return check_stats_file(j, err, status);
 }
 
@@ -430,7 +434,9 @@ static int run_job(job *j, rl_error *err)
     if (open_display(&st, err) != 0)
         goto failed;
     progress_start(&st.progress, j->opts->progress > 0 || (j->opts->progress < 0 && platform_stderr_is_terminal()),
-                   j->row_end - j->row_begin, st.rows_done);
+                   j->row_end - j->row_begin, st.rows_done, j->settings.width);
+    if (st.progress.enabled)
+        render_ctx_set_pixel_hook(st.ctx, progress_pixel, &st.progress);
     /* The first signal's notice starts a line of its own. */
     platform_interrupt_set_notice(st.progress.enabled ? 2 : 1);
     if (render_rows(&st, err) != 0)
@@ -458,6 +464,20 @@ done:
     render_ctx_free(st.ctx);
     free(st.row);
     return status;
+}
+
+/* --check: everything a render does before its first ray (the scene, its
+ * image maps, the hierarchy, the render's memory, the output's checks)
+ * and nothing after; silent when all is well (docs/output.md). */
+static int check_job(job *j, rl_error *err)
+{
+    render_ctx *ctx = render_ctx_new(j->scene, &j->settings, err);
+    if (!ctx) {
+        rl_error_print(err, stderr);
+        return EXIT_RAYLAB_ERROR;
+    }
+    render_ctx_free(ctx);
+    return EXIT_RAYLAB_OK;
 }
 
 int raylab_main(int argc, char **argv)
@@ -499,7 +519,7 @@ int raylab_main(int argc, char **argv)
         return status;
     }
     platform_interrupt_install();
-    status = run_job(&j, &err);
+    status = j.opts->check ? check_job(&j, &err) : run_job(&j, &err);
     scene_free(j.scene);
     return status;
 }

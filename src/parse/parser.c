@@ -696,9 +696,11 @@ int scene_parse_text(const char *name, const char *text, size_t size, scene **ou
     return 0;
 }
 
+/* path "-" is standard input (-i-). */
 static char *read_scene_file(const char *path, size_t *size, rl_error *err)
 {
-    FILE *f = fopen(path, "rb");
+    int from_stdin = strcmp(path, "-") == 0;
+    FILE *f = from_stdin ? stdin : fopen(path, "rb");
     char *data = NULL;
     size_t used = 0, capacity = 0;
     unsigned long long file_size;
@@ -710,7 +712,8 @@ static char *read_scene_file(const char *path, size_t *size, rl_error *err)
      * are counted as they come). */
     if (platform_regular_file_size(f, &file_size) == 0 && file_size > (unsigned long long)PARSER_MAX_FILE_SIZE) {
         rl_error_set(err, srcloc_file(path), "the scene file is larger than %ld bytes", PARSER_MAX_FILE_SIZE);
-        fclose(f);
+        if (!from_stdin)
+            fclose(f);
         return NULL;
     }
     for (;;) {
@@ -736,25 +739,33 @@ static char *read_scene_file(const char *path, size_t *size, rl_error *err)
                 rl_error_set(err, srcloc_file(path), "cannot read the scene file: %s", strerror(errno));
                 break;
             }
-            fclose(f);
+            if (!from_stdin)
+                fclose(f);
             *size = used;
             return data ? data : calloc(1, 1);
         }
     }
-    fclose(f);
+    if (!from_stdin)
+        fclose(f);
     free(data);
     return NULL;
 }
 
 int scene_parse_file(const char *path, scene **out, rl_diagnostics *diag, rl_error *err)
 {
+    /* Standard input has no folder: its image maps are found from the
+     * current one. */
+    const char *name = strcmp(path, "-") == 0 ? PARSER_STDIN_NAME : path;
     size_t size = 0;
     char *text = read_scene_file(path, &size, err);
     int status;
     *out = NULL;
-    if (!text)
+    if (!text) {
+        if (err->loc.file == path)
+            err->loc.file = name;
         return -1;
-    status = scene_parse_text(path, text, size, out, diag, err);
+    }
+    status = scene_parse_text(name, text, size, out, diag, err);
     free(text);
     return status;
 }

@@ -39,6 +39,14 @@ static void set_errno_no_memory(void)
  * (--progress still forces it) and no wait for a key. */
 int platform_stderr_is_terminal(void) { return 0; }
 
+/* getenv is C99's; a terminal's own width is not. */
+int platform_stderr_columns(void)
+{
+    const char *text = getenv("COLUMNS");
+    long columns = text ? strtol(text, NULL, 10) : 0;
+    return columns > 0 && columns < 100000 ? (int)columns : 80;
+}
+
 /* What cannot be opened exists unless the system says there is no such
  * file (ENOENT is not C99's, but every hosted errno.h we know has it). */
 int platform_path_exists(const char *path)

@@ -23,6 +23,11 @@ double platform_cpu_seconds(void);
  * wait of 3.2 only make sense there); the ISO fallback says 0. */
 int platform_stderr_is_terminal(void);
 
+/* How many columns a line on standard error may use without wrapping:
+ * the terminal's width (asked each time: it may be resized), else the
+ * COLUMNS environment variable, else 80. The ISO fallback cannot ask. */
+int platform_stderr_columns(void);
+
 /* 1 when something exists under path (even if it cannot be read), 0
  * when nothing does. */
 int platform_path_exists(const char *path);

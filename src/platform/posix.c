@@ -13,6 +13,7 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/ioctl.h> /* TIOCGWINSZ: not POSIX, but on every system with terminals */
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
@@ -42,6 +43,23 @@ double platform_cpu_seconds(void)
 }
 
 int platform_stderr_is_terminal(void) { return isatty(STDERR_FILENO); }
+
+static int columns_from_environment(void)
+{
+    const char *text = getenv("COLUMNS");
+    long columns = text ? strtol(text, NULL, 10) : 0;
+    return columns > 0 && columns < 100000 ? (int)columns : 80;
+}
+
+int platform_stderr_columns(void)
+{
+#ifdef TIOCGWINSZ
+    struct winsize size;
+    if (ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0)
+        return size.ws_col;
+#endif
+    return columns_from_environment();
+}
 
 int platform_path_exists(const char *path) { return access(path, F_OK) == 0 || errno != ENOENT; }
 
@@ -622,6 +640,8 @@ static void on_interrupt(int signal_number)
     if (interrupt_count >= 2) {
         if (interrupt_temp_ready)
             unlink(interrupt_temp_path);
+        if (interrupt_notice == 2) /* end the progress line */
+            write_text("\n");
         _exit(signal_status(interrupt_first));
     }
     if (interrupt_notice) {

@@ -124,6 +124,18 @@ static void store_pixel(unsigned char *out, int x, rgb c)
     out[3 * x + 2] = to_byte(c.b);
 }
 
+void render_ctx_set_pixel_hook(render_ctx *ctx, render_pixel_hook hook, void *user)
+{
+    ctx->pixel_hook = hook;
+    ctx->pixel_hook_user = user;
+}
+
+static void pixel_done(const render_ctx *ctx, int y, int x)
+{
+    if (ctx->pixel_hook)
+        ctx->pixel_hook(ctx->pixel_hook_user, y, x);
+}
+
 /* ---- level 0 ---- */
 
 static void render_row_centres(render_ctx *ctx, int y, unsigned char *out)
@@ -132,6 +144,7 @@ static void render_row_centres(render_ctx *ctx, int y, unsigned char *out)
     for (x = 0; x < ctx->settings.width; x++) {
         uint64_t id = rng_hash4((uint64_t)x, (uint64_t)y, 0, 0);
         store_pixel(out, x, trace_through(ctx, x + 0.5, y + 0.5, id));
+        pixel_done(ctx, y, x);
     }
 }
 
@@ -238,8 +251,10 @@ static void render_row_adaptive(render_ctx *ctx, int y, unsigned char *out)
 {
     int x;
     cache_move_to_row(ctx, y);
-    for (x = 0; x < ctx->settings.width; x++)
+    for (x = 0; x < ctx->settings.width; x++) {
         store_pixel(out, x, aa_square(ctx, (long)x * ctx->cells, 0, ctx->cells, y));
+        pixel_done(ctx, y, x);
+    }
 }
 
 int render_row(render_ctx *ctx, int y, unsigned char *rgb_out, rl_error *err)

@@ -51,6 +51,9 @@ struct render_ctx {
     aa_sample *cache;
     long cache_columns;
     int cache_row; /* the picture row the cache holds, -1 none */
+
+    render_pixel_hook pixel_hook; /* progress; NULL for none */
+    void *pixel_hook_user;
 };
 
 void camera_frame_init(camera_frame *frame, const camera *c, int width, int height);

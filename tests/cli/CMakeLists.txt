@@ -15,12 +15,14 @@ raylab_add_shell_test(cli.scene_input test_scene_input.sh)
 raylab_add_shell_test(cli.resume test_resume.sh)
 # Every allocation of a small render failing in turn: a preloaded allocator
 # (glibc's __libc_malloc), so not under the sanitizers (which replace
-# malloc themselves) nor under an emulator.
+# malloc themselves) nor in the cross builds (linked statically).
 include(CheckFunctionExists)
 check_function_exists(__libc_malloc RAYLAB_HAVE_LIBC_MALLOC)
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND RAYLAB_HAVE_LIBC_MALLOC AND NOT RAYLAB_SANITIZE
-   AND NOT CMAKE_CROSSCOMPILING_EMULATOR)
+   AND NOT CMAKE_CROSSCOMPILING)
   add_library(raylab_fail_alloc MODULE fail_alloc.c)
   target_compile_options(raylab_fail_alloc PRIVATE -Wall -Wextra)
   raylab_add_shell_test(cli.alloc_failures test_alloc_failures.sh $<TARGET_FILE:raylab_fail_alloc>)
 endif()
+raylab_add_shell_test(cli.terminal test_terminal.sh)
+raylab_add_shell_test(cli.check_and_stdin test_check_and_stdin.sh)

@@ -31,7 +31,7 @@ expect_status 0 "$RAYLAB" -i"$demo" -w8 -h6 -t -fnone
 expect_status 2 "$RAYLAB"
 expect_stderr "no scene given"
 expect_status 2 "$RAYLAB" -i
-expect_stderr "-i needs a value attached"
+expect_stderr "-i needs the scene file attached, e.g. -iscene.rl (or -i- for standard input)"
 expect_status 2 "$RAYLAB" -i "$demo"
 expect_stderr "needs its value attached with no space"
 expect_status 2 "$RAYLAB" -i"$demo" -w320 -w640 -fnone
@@ -62,6 +62,25 @@ expect_status 2 "$RAYLAB" -i"$demo" --rows=5:2 -fnone
 expect_stderr "--rows=5:2 is empty"
 expect_status 2 "$RAYLAB" -i"$demo" --rows=0:241 -fnone
 expect_stderr "goes past the picture's 240 rows"
+# -h alone and -help are asking for help; each flag without its value
+# shows an example of its own
+expect_status 2 "$RAYLAB" -h
+expect_stderr "raylab: error: -h needs the picture height attached, e.g. -h240; for help, use --help"
+expect_status 2 "$RAYLAB" -help
+expect_stderr "raylab: error: unknown flag '-help': use --help"
+expect_status 2 "$RAYLAB" -h 240 -i"$demo"
+expect_stderr "-h needs its value attached with no space, e.g. -h240 (3.2); for help, use --help"
+for pair in "-o:the output file attached, e.g. -oout.tga (or -o- for standard output)" "-f:the format attached, e.g. -ftga" \
+  "-w:the picture width attached, e.g. -w320" "-d:the display mode attached, e.g. -d1" \
+  "-r:the recursion depth attached, e.g. -r5" "-ar:the anti-aliasing level attached, e.g. -ar2" \
+  "-at:the anti-aliasing threshold attached, e.g. -at0.1" "-aj:the anti-aliasing jitter attached, e.g. -aj0.5"; do
+  expect_status 2 "$RAYLAB" -i"$demo" ${pair%%:*}
+  expect_stderr "raylab: error: ${pair%%:*} needs ${pair#*:}"
+done
+expect_status 2 "$RAYLAB" -i"$demo" --rows
+expect_stderr "--rows needs a value after '=', e.g. --rows=0:120"
+expect_status 0 "$RAYLAB" --help
+expect_stdout "--check      read and prepare the scene"
 # every flag at most once (docs/limits.md), the switches too
 for pair in "--quiet --quiet:--progress and --quiet may be given once, and not both" \
   "--progress --quiet:--progress and --quiet may be given once, and not both" \
