@@ -74,6 +74,8 @@ typedef struct progress {
     int rows_before; /* rows already in the output (-c): not this run's */
     int row_width;   /* pixels a row */
     size_t shown_length;
+    double last_checked;   /* when progress_pixel last read the clock */
+    int stride, countdown; /* it reads it every stride pixels */
 } progress;
 
 /* rows_before: rows kept from an earlier run (-c), left out of the estimate. */
@@ -83,7 +85,6 @@ void progress_update(progress *p, int rows_done);
 /* A render_pixel_hook (user: the progress): within a slow row, the line
  * is redrawn with the pixel count once 0.2 s have passed. */
 void progress_pixel(void *user, int y, int x);
-void progress_draw(progress *p, int pixels);
 /* Draws the final state and ends the line (completed, interrupted or
  * failed alike). */
 void progress_finish(progress *p);

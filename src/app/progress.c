@@ -8,6 +8,8 @@
 #include "geom/shape.h"
 #include "platform/platform.h"
 
+static void progress_draw(progress *p, int pixels);
+
 /* How often the line may be redrawn, in seconds: 0.2, or
  * RAYLAB_PROGRESS_INTERVAL (the tests set 0 to see every update). */
 static double progress_interval(void)
@@ -28,6 +30,8 @@ void progress_start(progress *p, int enabled, int rows_total, int rows_before, i
     p->rows_before = rows_before;
     p->rows_done = rows_before;
     p->row_width = row_width;
+    p->stride = p->countdown = 1;
+    p->last_checked = p->start;
     if (enabled)
         progress_draw(p, 0);
 }
@@ -103,7 +107,7 @@ static size_t progress_line(char part[PART_COUNT][48], size_t limit, char *line,
     return length;
 }
 
-void progress_draw(progress *p, int pixels)
+static void progress_draw(progress *p, int pixels)
 {
     char part[PART_COUNT][48], line[300];
     double now = platform_seconds();
@@ -134,11 +138,26 @@ void progress_update(progress *p, int rows_done)
     progress_draw(p, 0);
 }
 
+/* The clock is read every `stride` pixels: every pixel when pixels are
+ * slow (checks more than 10 ms apart), up to every 8th when they are fast
+ * (less than 1 ms), so that a quick render pays little for its progress
+ * line and a slow pixel after fast ones is noticed within 8 pixels. */
 void progress_pixel(void *user, int y, int x)
 {
     progress *p = user;
+    double now, since;
     (void)y;
-    if (platform_seconds() - p->last_shown >= p->interval)
+    if (--p->countdown > 0)
+        return;
+    now = platform_seconds();
+    since = now - p->last_checked;
+    p->last_checked = now;
+    if (p->interval > 0.0 && since < 0.001 && p->stride < 8)
+        p->stride *= 2;
+    else if (since > 0.01 && p->stride > 1)
+        p->stride /= 2;
+    p->countdown = p->stride;
+    if (now - p->last_shown >= p->interval)
         progress_draw(p, x + 1);
 }
 
