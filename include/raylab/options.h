@@ -1,6 +1,7 @@
 /* The command line of 3.2: each flag with its argument attached (-w320),
  * in any order, overriding the scene's Globals; plus our additions (-c,
- * --rows, --stats, --progress, --help, --version). */
+ * --rows, --stats, --progress, --check, --help, --version, "-" for the
+ * standard streams). */
 #ifndef RAYLAB_OPTIONS_H
 #define RAYLAB_OPTIONS_H
 
@@ -14,7 +15,9 @@ enum {
     EXIT_RAYLAB_OK = 0,
     EXIT_RAYLAB_ERROR = 1,       /* the scene, an image, the render */
     EXIT_RAYLAB_USAGE = 2,       /* the command line */
-    EXIT_RAYLAB_INTERRUPTED = 130 /* ctrl-c: the rows finished were kept */
+    EXIT_RAYLAB_HANGUP = 129,      /* SIGHUP (128 + 1), as SIGINT */
+    EXIT_RAYLAB_INTERRUPTED = 130, /* ctrl-c: the rows finished were kept */
+    EXIT_RAYLAB_TERMINATED = 143   /* SIGTERM (128 + 15), as SIGINT */
 };
 
 typedef struct options {
@@ -34,13 +37,15 @@ typedef struct options {
     int has_quickscan, quickscan; /* -q (1) or -t (0) */
     int list_displays;            /* -l */
     int help, version;            /* --help, --version */
+    int check;                    /* --check: read and prepare the scene, write nothing */
     int resume;                   /* -c: continue an interrupted render */
     int has_rows, row_begin, row_end; /* --rows=A:B, rows A to B-1 */
     const char *stats_file;       /* --stats=FILE (JSON) */
     int print_stats;              /* --stats: print statistics to stderr */
     int progress;                 /* -1 on a terminal, 0 --quiet, 1 --progress */
     int display_wait;             /* 0 with --no-wait */
-    int interrupt_after;          /* --interrupt-after=N: raise SIGINT after N rows (a test hook) */
+    int interrupt_after;          /* --interrupt-after=N[:SIGNAL]: a signal after N rows (a test hook) */
+    int interrupt_signal;         /* its signal: 0 INT (the default), 1 TERM, 2 HUP, 3 KILL */
     int has_weight_cutoff;
     double weight_cutoff;         /* --weight-cutoff=W (benchmarks; docs/shading.md) */
     int has_gamma, srgb;          /* --gamma=srgb (1) or --gamma=linear (0) */
