@@ -25,6 +25,7 @@ typedef struct render_settings {
     double fog_distance; /* 4.12.12: <= 0 disables fog */
     rgb fog_color;       /* 4.12.13 */
     double weight_cutoff;
+    int srgb;            /* --gamma=srgb: written values are sRGB-encoded (docs/images.md) */
 } render_settings;
 
 /* The scene's globals as settings (the command line may then override). */
@@ -47,6 +48,11 @@ void render_ctx_free(render_ctx *ctx);
 /* Renders picture row y (0 = top) into width * 3 bytes of 8-bit RGB.
  * Returns 0, or -1 with err when out of memory. */
 int render_row(render_ctx *ctx, int y, unsigned char *rgb_out, rl_error *err);
+
+/* Called after each pixel of a row is done (progress within a slow row);
+ * it must not touch the render. NULL (the default) for none. */
+typedef void (*render_pixel_hook)(void *user, int y, int x);
+void render_ctx_set_pixel_hook(render_ctx *ctx, render_pixel_hook hook, void *user);
 
 /* Counters so far (intersection tests are gathered when called). */
 void render_ctx_stats(render_ctx *ctx, render_stats *out);

@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <limits.h>
+#include <stdarg.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -250,6 +251,8 @@ image_writer *image_writer_begin(image_format format, image_sink sink, int width
     return image_writer_begin_named(format, sink, width, height, NULL, err);
 }
 
+void image_writer_set_srgb(image_writer *writer, int srgb) { writer->srgb = srgb; }
+
 int image_writer_write_row(image_writer *writer, const unsigned char *rgb, rl_error *err)
 {
     if (writer->rows_received >= writer->height) {
@@ -354,6 +357,16 @@ int image_reader_set_size(image_reader *reader, unsigned long width, unsigned lo
     return 0;
 }
 
+int image_reader_fail(const image_reader *reader, rl_error *err, const char *format, ...)
+{
+    va_list args;
+    err->loc = srcloc_file(reader->source.name);
+    va_start(args, format);
+    vsnprintf(err->message, sizeof err->message, format, args);
+    va_end(args);
+    return -1;
+}
+
 /* The first bytes, for detection; the source is left at the start. */
 static int peek_format(image_source *source, image_format *format)
 {
@@ -395,7 +408,7 @@ static int choose_format(image_source *source, image_format *format, rl_error *e
     return 0;
 }
 
-static image_reader *open_reader(image_source *source, image_format format, rl_error *err)
+static image_reader *open_reader(image_source *source, image_format format, int partial, rl_error *err)
 {
     const image_codec *codec;
     image_reader *reader;
@@ -414,6 +427,7 @@ static image_reader *open_reader(image_source *source, image_format format, rl_e
     }
     reader->codec = codec;
     reader->source = *source;
+    reader->partial = partial;
     if (codec->reader_open(reader, err) != 0) {
         codec->reader_release(reader);
         free(reader);
@@ -422,16 +436,26 @@ static image_reader *open_reader(image_source *source, image_format format, rl_e
     return reader;
 }
 
-image_reader *image_reader_open_file(const char *path, image_format format, rl_error *err)
+static image_reader *open_file(const char *path, image_format format, int partial, rl_error *err)
 {
     image_source source;
     image_reader *reader;
     if (image_source_open_file(&source, path, err) != 0)
         return NULL;
-    reader = open_reader(&source, format, err);
+    reader = open_reader(&source, format, partial, err);
     if (!reader)
         image_source_close(&source);
     return reader;
+}
+
+image_reader *image_reader_open_file(const char *path, image_format format, rl_error *err)
+{
+    return open_file(path, format, 0, err);
+}
+
+image_reader *image_reader_open_partial(const char *path, image_format format, rl_error *err)
+{
+    return open_file(path, format, 1, err);
 }
 
 image_reader *image_reader_open_memory(const unsigned char *data, size_t size, image_format format,
@@ -439,7 +463,7 @@ image_reader *image_reader_open_memory(const unsigned char *data, size_t size, i
 {
     image_source source;
     image_source_memory(&source, data, size, name);
-    return open_reader(&source, format, err);
+    return open_reader(&source, format, 0, err);
 }
 
 int image_reader_width(const image_reader *reader) { return reader->width; }
@@ -448,6 +472,8 @@ int image_reader_height(const image_reader *reader) { return reader->height; }
 
 image_format image_reader_format(const image_reader *reader) { return reader->codec->format; }
 
+int image_reader_srgb(const image_reader *reader) { return reader->srgb; }
+
 int image_reader_read_row(image_reader *reader, unsigned char *rgb, rl_error *err)
 {
     if (reader->rows_read >= reader->height) {
@@ -455,11 +481,14 @@ int image_reader_read_row(image_reader *reader, unsigned char *rgb, rl_error *er
                      reader->height);
         return -1;
     }
+    reader->truncated = 0;
     if (reader->codec->reader_read_row(reader, rgb, err) != 0)
         return -1;
     reader->rows_read++;
     return 0;
 }
+
+int image_reader_truncated(const image_reader *reader) { return reader->truncated; }
 
 void image_reader_close(image_reader *reader)
 {

@@ -60,6 +60,7 @@ struct image_writer {
     const char *name; /* for messages; may be NULL */
     int width, height;
     int rows_received;
+    int srgb; /* image_writer_set_srgb */
 };
 
 struct image_reader {
@@ -67,6 +68,9 @@ struct image_reader {
     image_source source;
     int width, height;
     int rows_read;
+    int srgb; /* the file says its values are sRGB-encoded (PNG's sRGB chunk) */
+    int partial;   /* opened by image_reader_open_partial: short data is allowed */
+    int truncated; /* set by a codec when a row fails because the data ended */
 };
 
 /* Writes to the sink; on failure fills err with "cannot write ..." and the
@@ -117,6 +121,10 @@ void *image_malloc_row(int width, size_t per_pixel);
 /* Checks the size a header gives (1 to IMAGE_MAX_DIMENSION each way) and
  * stores it in the reader. Returns 0, or fills err. */
 int image_reader_set_size(image_reader *reader, unsigned long width, unsigned long height, rl_error *err);
+
+/* Fills err with the reader's file name and the formatted sentence;
+ * returns -1. */
+int image_reader_fail(const image_reader *reader, rl_error *err, const char *format, ...) RL_PRINTF(3, 4);
 
 /* The error every codec gives when an allocation fails. */
 void image_error_out_of_memory(rl_error *err, const char *name, const char *what);
