@@ -38,69 +38,6 @@ int watertight_ray_init(watertight_ray *w, const ray *r)
     return 0;
 }
 
-/* A vertex relative to the ray origin, sheared so that the ray is the +z
- * axis (Woop et al. 2013, section 3). The same vertex gives bitwise the same
- * result in every triangle, which is what makes shared edges agree. */
-typedef struct sheared_vertex {
-    double x, y, z;
-} sheared_vertex;
-
-static sheared_vertex shear_vertex(const watertight_ray *w, vec3 p)
-{
-    double relative[3];
-    sheared_vertex s;
-    relative[0] = p.x - w->origin[0];
-    relative[1] = p.y - w->origin[1];
-    relative[2] = p.z - w->origin[2];
-    s.x = relative[w->kx] - w->shear_x * relative[w->kz];
-    s.y = relative[w->ky] - w->shear_y * relative[w->kz];
-    s.z = w->shear_z * relative[w->kz];
-    return s;
-}
-
-/* The 2-D edge function of edge p -> q at the origin: q.x p.y - q.y p.x.
- * When it rounds to exactly zero the two products rounded to the same
- * double, so the exact value is the difference of their rounding errors,
- * which fma() gives exactly (barring underflow). This is our double
- * precision counterpart of the paper's fallback "recompute in higher
- * precision when U, V or W is 0": the sign becomes exact, and because it
- * depends on the edge alone, a neighbour that shares the edge (in either
- * direction) computes exactly the negated value, so the edge stays tight. */
-static double edge_function(sheared_vertex p, sheared_vertex q)
-{
-    double left = q.x * p.y, right = q.y * p.x;
-    double e = left - right;
-    if (e == 0.0)
-        e = fma(q.x, p.y, -left) - fma(q.y, p.x, -right);
-    return e;
-}
-
-int watertight_ray_hit(const watertight_ray *w, vec3 a, vec3 b, vec3 c, double tmin, double tmax, double *t,
-                       double *u, double *v)
-{
-    sheared_vertex sa = shear_vertex(w, a), sb = shear_vertex(w, b), sc = shear_vertex(w, c);
-    double weight_a = edge_function(sb, sc);
-    double weight_b = edge_function(sc, sa);
-    double weight_c = edge_function(sa, sb);
-    double det, distance;
-    /* A zero weight is on the edge and accepted with either sign, so a ray
-     * through a shared edge hits both triangles rather than neither. */
-    if ((weight_a < 0.0 || weight_b < 0.0 || weight_c < 0.0) && (weight_a > 0.0 || weight_b > 0.0 || weight_c > 0.0))
-        return 0;
-    det = weight_a + weight_b + weight_c;
-    if (det == 0.0 || !isfinite(det))
-        return 0; /* the ray lies in the triangle's plane: it grazes, no hit */
-    /* The weights share det's sign, so distance / det is a convex
-     * combination of the vertex depths: no cancellation, even for slivers. */
-    distance = (weight_a * sa.z + weight_b * sb.z + weight_c * sc.z) / det;
-    if (!(distance > tmin && distance < tmax))
-        return 0;
-    *t = distance;
-    *u = weight_b / det;
-    *v = weight_c / det;
-    return 1;
-}
-
 int triangle_hit_watertight(vec3 a, vec3 b, vec3 c, const ray *r, double tmin, double tmax, double *t, double *u,
                             double *v)
 {
