@@ -162,34 +162,48 @@ int bvh_make_float_pairs(const bvh *tree, bvh_float_pair_node **pairs, bvh_root 
  * second child's are the next ones). The ray's sign data are chosen once,
  * so the tests of a traversal read them from registers. */
 typedef struct bvh_pair_ray {
-    double origin[3], inverse[3];
-    ptrdiff_t near_plane[3], far_plane[3]; /* pointer-sized: an address offset */
+    /* Named members rather than arrays indexed by axis: a local copy is
+     * then split into scalars that stay in registers through a traversal,
+     * where an array would be reloaded after every store to a double. */
+    double origin_x, origin_y, origin_z, inverse_x, inverse_y, inverse_z;
+    ptrdiff_t near_x, near_y, near_z, far_x, far_y, far_z; /* pointer-sized: an address offset */
 } bvh_pair_ray;
 
 static inline void bvh_pair_ray_init(bvh_pair_ray *pr, const bvh_ray *br)
 {
-    int axis;
-    for (axis = 0; axis < 3; axis++) {
-        pr->origin[axis] = br->origin[axis];
-        pr->inverse[axis] = br->inverse[axis];
-        pr->near_plane[axis] = br->negative[axis] * 6 + axis * 2;
-        pr->far_plane[axis] = (1 - br->negative[axis]) * 6 + axis * 2;
-    }
+    pr->origin_x = br->origin[0];
+    pr->origin_y = br->origin[1];
+    pr->origin_z = br->origin[2];
+    pr->inverse_x = br->inverse[0];
+    pr->inverse_y = br->inverse[1];
+    pr->inverse_z = br->inverse[2];
+    pr->near_x = br->negative[0] * 6;
+    pr->near_y = br->negative[1] * 6 + 2;
+    pr->near_z = br->negative[2] * 6 + 4;
+    pr->far_x = (1 - br->negative[0]) * 6;
+    pr->far_y = (1 - br->negative[1]) * 6 + 2;
+    pr->far_z = (1 - br->negative[2]) * 6 + 4;
 }
+
+/* One axis of the slab test: narrows [*near, *far] to the slab's. */
+#define BVH_PAIR_SLAB(bounds, near_index, far_index, origin, inverse, near, far)                                       \
+    do {                                                                                                                \
+        double t0_ = ((double)(bounds)[near_index] - (origin)) * (inverse);                                          \
+        double t1_ = ((double)(bounds)[far_index] - (origin)) * (inverse);                                           \
+        near = t0_ > near ? t0_ : near;                                                                                \
+        far = t1_ < far ? t1_ : far;                                                                                   \
+    } while (0)
 
 /* bvh_ray_hits_bounds for child c of a pair node (bounds: its flattened
  * bounds), with the same roundings, so the same answer and entry. */
 static inline int bvh_pair_hits_child(const bvh_pair_ray *pr, const double *bounds, int c, double tmin, double tmax,
                                       double *entry)
 {
-    double near = tmin, far = tmax, t0, t1;
-    int axis;
-    for (axis = 0; axis < 3; axis++) {
-        t0 = (bounds[pr->near_plane[axis] + c] - pr->origin[axis]) * pr->inverse[axis];
-        t1 = (bounds[pr->far_plane[axis] + c] - pr->origin[axis]) * pr->inverse[axis];
-        near = t0 > near ? t0 : near;
-        far = t1 < far ? t1 : far;
-    }
+    double near = tmin, far = tmax;
+    bounds += c;
+    BVH_PAIR_SLAB(bounds, pr->near_x, pr->far_x, pr->origin_x, pr->inverse_x, near, far);
+    BVH_PAIR_SLAB(bounds, pr->near_y, pr->far_y, pr->origin_y, pr->inverse_y, near, far);
+    BVH_PAIR_SLAB(bounds, pr->near_z, pr->far_z, pr->origin_z, pr->inverse_z, near, far);
     far *= BVH_WIDEN_UP;
     *entry = near;
     return near <= far;
@@ -199,14 +213,11 @@ static inline int bvh_pair_hits_child(const bvh_pair_ray *pr, const double *boun
 static inline int bvh_pair_hits_float_child(const bvh_pair_ray *pr, const float *bounds, int c, double tmin,
                                             double tmax, double *entry)
 {
-    double near = tmin, far = tmax, t0, t1;
-    int axis;
-    for (axis = 0; axis < 3; axis++) {
-        t0 = ((double)bounds[pr->near_plane[axis] + c] - pr->origin[axis]) * pr->inverse[axis];
-        t1 = ((double)bounds[pr->far_plane[axis] + c] - pr->origin[axis]) * pr->inverse[axis];
-        near = t0 > near ? t0 : near;
-        far = t1 < far ? t1 : far;
-    }
+    double near = tmin, far = tmax;
+    bounds += c;
+    BVH_PAIR_SLAB(bounds, pr->near_x, pr->far_x, pr->origin_x, pr->inverse_x, near, far);
+    BVH_PAIR_SLAB(bounds, pr->near_y, pr->far_y, pr->origin_y, pr->inverse_y, near, far);
+    BVH_PAIR_SLAB(bounds, pr->near_z, pr->far_z, pr->origin_z, pr->inverse_z, near, far);
     far *= BVH_WIDEN_UP;
     *entry = near;
     return near <= far;

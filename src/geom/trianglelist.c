@@ -324,6 +324,7 @@ static int search_leaf(const trianglelist_shape *list, bvh_child leaf, mesh_sear
  * distance the first one met wins, so this order is kept exactly. */
 static void search_hierarchy(const trianglelist_shape *list, mesh_search *s, double entry)
 {
+    const bvh_pair_ray box_ray = s->box_ray; /* a local copy stays in registers */
     bvh_pending_child stack[BVH_STACK_SIZE];
     bvh_child at = list->root.child;
     int top = 0;
@@ -334,8 +335,8 @@ static void search_hierarchy(const trianglelist_shape *list, mesh_search *s, dou
             } else {
                 const bvh_float_pair_node *n = &list->pairs[at.first];
                 double entry0, entry1;
-                int hit0 = bvh_pair_hits_float_child(&s->box_ray, &n->bounds[0][0][0], 0, s->tmin, s->nearest, &entry0);
-                int hit1 = bvh_pair_hits_float_child(&s->box_ray, &n->bounds[0][0][0], 1, s->tmin, s->nearest, &entry1);
+                int hit0 = bvh_pair_hits_float_child(&box_ray, &n->bounds[0][0][0], 0, s->tmin, s->nearest, &entry0);
+                int hit1 = bvh_pair_hits_float_child(&box_ray, &n->bounds[0][0][0], 1, s->tmin, s->nearest, &entry1);
                 if (hit0 && hit1) {
                     int near = entry1 < entry0 ? 1 : 0;
                     stack[top].child = n->child[1 - near];
@@ -362,6 +363,7 @@ static void search_hierarchy(const trianglelist_shape *list, mesh_search *s, dou
  * passed over as the nearest search passes them over before its first hit). */
 static void search_any(const trianglelist_shape *list, mesh_search *s)
 {
+    const bvh_pair_ray box_ray = s->box_ray; /* a local copy stays in registers */
     bvh_child stack[BVH_STACK_SIZE];
     bvh_child at = list->root.child;
     int top = 0;
@@ -372,9 +374,9 @@ static void search_any(const trianglelist_shape *list, mesh_search *s)
         } else {
             const bvh_float_pair_node *n = &list->pairs[at.first];
             double entry0, entry1;
-            int hit0 = bvh_pair_hits_float_child(&s->box_ray, &n->bounds[0][0][0], 0, s->tmin, s->nearest, &entry0) &&
+            int hit0 = bvh_pair_hits_float_child(&box_ray, &n->bounds[0][0][0], 0, s->tmin, s->nearest, &entry0) &&
                        entry0 <= s->nearest;
-            int hit1 = bvh_pair_hits_float_child(&s->box_ray, &n->bounds[0][0][0], 1, s->tmin, s->nearest, &entry1) &&
+            int hit1 = bvh_pair_hits_float_child(&box_ray, &n->bounds[0][0][0], 1, s->tmin, s->nearest, &entry1) &&
                        entry1 <= s->nearest;
             if (hit0) {
                 if (hit1)

@@ -522,6 +522,7 @@ static int transmission_reaches(const transmission_search *ts, const bvh_pair_ra
 static int transmit_in_order(const scene_geometry *g, transmission_search *ts, const bvh_pair_ray *pr,
                              bvh_child at)
 {
+    const bvh_pair_ray ray_data = *pr; /* a local copy stays in registers */
     bvh_child stack[BVH_STACK_SIZE];
     int top = 0;
     for (;;) {
@@ -531,7 +532,7 @@ static int transmit_in_order(const scene_geometry *g, transmission_search *ts, c
         } else {
             const bvh_pair_node *n = &g->pairs[at.first];
             double entry0, entry1;
-            int hit0 = transmission_reaches(ts, pr, n, 0, &entry0), hit1 = transmission_reaches(ts, pr, n, 1, &entry1);
+            int hit0 = transmission_reaches(ts, &ray_data, n, 0, &entry0), hit1 = transmission_reaches(ts, &ray_data, n, 1, &entry1);
             if (hit0 && hit1) {
                 int near = entry0 <= entry1 ? 0 : 1;
                 stack[top++] = n->child[1 - near];
@@ -557,6 +558,7 @@ static int transmit_in_order(const scene_geometry *g, transmission_search *ts, c
 static int transmit_any_order(const scene_geometry *g, transmission_search *ts, const bvh_pair_ray *pr,
                               bvh_child at)
 {
+    const bvh_pair_ray ray_data = *pr; /* a local copy stays in registers */
     bvh_child stack[BVH_STACK_SIZE];
     int top = 0;
     for (;;) {
@@ -566,7 +568,7 @@ static int transmit_any_order(const scene_geometry *g, transmission_search *ts, 
         } else {
             const bvh_pair_node *n = &g->pairs[at.first];
             double entry;
-            int hit0 = transmission_reaches(ts, pr, n, 0, &entry), hit1 = transmission_reaches(ts, pr, n, 1, &entry);
+            int hit0 = transmission_reaches(ts, &ray_data, n, 0, &entry), hit1 = transmission_reaches(ts, &ray_data, n, 1, &entry);
             if (hit0) {
                 if (hit1)
                     stack[top++] = n->child[1];
