@@ -61,7 +61,8 @@ static int cone_side_roots(const cone_shape *c, vec3 o, vec3 d, double t_offset,
     return 2;
 }
 
-/* Brief 2: the quadratic is solved for a line re-centred at its point
+/* docs/geometry.md, "Hit point error and ray offsets":
+ * The quadratic is solved for a line re-centred at its point
  * nearest to the middle of the axis, so that its coefficients stay of the
  * size of the cone and a small cone far away keeps its shape (the sphere's
  * trick, Ray Tracing Gems ch. 7, in the form that suits an indefinite
@@ -199,7 +200,8 @@ static bbox cone_bounds(const object *o)
     return bbox_round_outward(b);
 }
 
-/* Brief 3: degenerate when the axis has no length or both radii are 0 (or
+/* docs/geometry.md, "Cylinder (4.2.8) and cone (4.2.9)":
+ * Degenerate when the axis has no length or both radii are 0 (or
  * a radius is one the parser should have refused). */
 static int cone_update(cone_shape *c)
 {

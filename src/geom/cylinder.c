@@ -128,7 +128,8 @@ static bbox cylinder_bounds(const object *o)
     return bbox_round_outward(b);
 }
 
-/* Brief 3: a zero-length axis is degenerate (the caller warns and leaves
+/* docs/geometry.md, "Cylinder (4.2.8) and cone (4.2.9)":
+ * A zero-length axis is degenerate (the caller warns and leaves
  * the cylinder out); so is a radius the parser should have refused. */
 static int cylinder_update(cylinder_shape *c)
 {

@@ -69,7 +69,8 @@ static int sphere_crossings(const object *o, const ray *r, crossing_list *out, g
     return chord_crossings(&c, o, out);
 }
 
-/* Brief 2: the point moved onto the sphere along its radius, so that its
+/* docs/geometry.md, "Hit point error and ray offsets":
+ * The point moved onto the sphere along its radius, so that its
  * error no longer grows with the distance the ray travelled. */
 static vec3 sphere_surface_point(const object *o, const hit *h, const ray *r)
 {

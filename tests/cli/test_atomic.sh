@@ -1,4 +1,5 @@
-# Issue 6, nothing lost: a render that fails while writing (here: the file
+# docs/output.md, "Nothing lost: the temporary file":
+# A render that fails while writing (here: the file
 # size limit is hit, as on a full disk) reports it, exits 1, removes its
 # temporary file and leaves the earlier image exactly as it was.
 . "$(dirname "$0")/lib.sh"

@@ -1,4 +1,5 @@
-# Issue 8: settings at their extremes work: 1x1 and 10000x1 pictures,
+# docs/limits.md:
+# Settings at their extremes work: 1x1 and 10000x1 pictures,
 # anti-aliasing level 4 with threshold 0 and a softness-20 light, recdepth
 # 100000 between two mirrors, and sizes a format cannot store are refused
 # before rendering.

@@ -1,4 +1,5 @@
-# Issue 5: the same picture loaded from PPM, TGA, 24-bit IFF and
+# docs/images.md, "Formats read":
+# The same picture loaded from PPM, TGA, 24-bit IFF and
 # colour-mapped IFF maps identically, upright and unmirrored. A plane seen
 # head-on carries the 64 x 32 picture planar-mapped so that each pixel of a
 # 64 x 32 render is one texel: the render must be the picture, byte for byte.

@@ -1,4 +1,5 @@
-# Issue 6: --rows=A:B renders a strip; four strips rendered by four parallel
+# docs/output.md, "Strips":
+# --rows=A:B renders a strip; four strips rendered by four parallel
 # processes and joined with rl-join are byte-identical to one render.
 . "$(dirname "$0")/lib.sh"
 cd "$work"

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes the malformed image files of images/ (the corpus of issue 8).
+"""Writes the malformed image files of images/ (the bad-image corpus
+of docs/images.md, "Tests").
 Each is broken in one way; images.txt says what RayLab must report."""
 import os
 import struct

@@ -1,4 +1,5 @@
-# The bad-scene corpus (issue 8): every file in scenes/ gets the message
+# docs/testing.md:
+# The bad-scene corpus: every file in scenes/ gets the message
 # scenes.txt states, at its line and column, status 1, no crash, no
 # sanitizer report, and an existing output file is left untouched.
 . "$RAYLAB_SOURCE_DIR/tests/cli/lib.sh"

@@ -1,5 +1,6 @@
 #!/bin/sh
-# raylab -d1 under Xvfb (issue 6): the X11 window shows the picture raylab
+# docs/display.md:
+# Raylab -d1 under Xvfb: the X11 window shows the picture raylab
 # writes, pixel for pixel, and waits for a key before raylab exits.
 #   test_raylab_x11.sh SEND_EVENT
 . "$RAYLAB_SOURCE_DIR/tests/cli/lib.sh"

@@ -63,7 +63,8 @@ START_TEST(test_box_rays)
 }
 END_TEST
 
-/* Brief 2: a box face at z = 2 yields z == 2.0 exactly, from any ray, and
+/* docs/geometry.md, "Hit point error and ray offsets":
+ * A box face at z = 2 yields z == 2.0 exactly, from any ray, and
  * the point stays on the face. */
 START_TEST(test_box_surface_point_exact)
 {

@@ -177,7 +177,8 @@ START_TEST(test_cone_bounds)
 }
 END_TEST
 
-/* Brief 3: both radii 0, or a zero-length axis, is degenerate. */
+/* docs/geometry.md, "Cylinder (4.2.8) and cone (4.2.9)":
+ * Both radii 0, or a zero-length axis, is degenerate. */
 START_TEST(test_cone_degenerate)
 {
     object *points = cone_new(v3(0, 0, 0), v3(0, 0, 1), 0, 0);

@@ -643,7 +643,8 @@ START_TEST(test_csg_deep_nesting)
 }
 END_TEST
 
-/* Brief 4: after the first rays the lists on the stack are reused, so no
+/* docs/geometry.md, "CSG (4.3)":
+ * After the first rays the lists on the stack are reused, so no
  * memory is allocated per ray. */
 START_TEST(test_csg_reuses_lists)
 {

@@ -152,7 +152,8 @@ START_TEST(test_cylinder_bounds)
 }
 END_TEST
 
-/* Brief 3: a zero-length axis is degenerate (prepare returns 1). */
+/* docs/geometry.md, "Cylinder (4.2.8) and cone (4.2.9)":
+ * A zero-length axis is degenerate (prepare returns 1). */
 START_TEST(test_cylinder_degenerate)
 {
     object *o = cylinder_new(v3(1, 2, 3), v3(1, 2, 3), 1);

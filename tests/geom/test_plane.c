@@ -65,7 +65,8 @@ START_TEST(test_plane_rays)
 }
 END_TEST
 
-/* Brief 2: the hit point on an axis-aligned plane has the plane's exact
+/* docs/geometry.md, "Hit point error and ray offsets":
+ * The hit point on an axis-aligned plane has the plane's exact
  * coordinate, from any ray, so a checker texture on z = 0 cannot speckle. */
 START_TEST(test_plane_surface_point_exact)
 {

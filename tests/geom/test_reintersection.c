@@ -1,4 +1,5 @@
-/* Brief 2, reintersection: rays spawned from hit points (offset_ray_origin
+/* docs/geometry.md, "Hit point error and ray offsets":
+ * Reintersection: rays spawned from hit points (offset_ray_origin
  * with hit_point_error) in random directions never hit the same surface at
  * distance ~0, at scales 1e-4 to 1e6, translations up to 1e7, rotated and
  * stretched, both leaving on the side the ray came from ("reflected") and

@@ -135,7 +135,8 @@ START_TEST(test_sphere_surface_point_on_surface)
 }
 END_TEST
 
-/* Brief 2: radius 1e-4 at distance 1e6 keeps its shape: rays just inside
+/* docs/geometry.md, "Hit point error and ray offsets":
+ * Radius 1e-4 at distance 1e6 keeps its shape: rays just inside
  * the silhouette hit, rays just outside miss, and the chord has the
  * analytic length. The classic b^2 - 4ac loses every digit here. */
 START_TEST(test_sphere_small_and_far)

@@ -1,4 +1,5 @@
-/* Numerical stability at the extremes (issue 8): one scene with
+/* docs/geometry.md, "Hit point error and ray offsets":
+ * Numerical stability at the extremes: one scene with
  * reflection, refraction, CSG, triangles and shadows, modelled at scales
  * 1e-4 to 1e6 and moved up to 1e7 from the origin, renders like the same
  * scene at unit scale; a camera looking straight down uses the documented

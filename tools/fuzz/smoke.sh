@@ -1,5 +1,6 @@
 #!/bin/sh
-# The fuzz smoke run of the test command (issue 8): builds the libFuzzer
+# docs/images.md, "Fuzzing":
+# The fuzz smoke run of the test command: builds the libFuzzer
 # harnesses with clang and runs each for SECONDS (default 60) from seed
 # corpora made of scenes/, tests/corpus/ and small images.
 #   tools/fuzz/smoke.sh BUILD_DIR REGULAR_BUILD_DIR [SECONDS]
