@@ -90,6 +90,7 @@ function(raylab_add_shell_test name script)
 endfunction()
 
 raylab_add_shell_test(tests.speed_rules test_speed_rules.sh)
+raylab_add_shell_test(tests.tidy test_tidy.sh)
 
 foreach(dir util parse scene geom shade render image display app platform cli golden oracle corpus portability docs
             editors install)
