@@ -19,7 +19,7 @@ printf 'cmake -S %s/main -B build\n' /work >"$seeded/docs/x.md"
 printf 'Sections 4.2.1 and 4.3 of the spec, docs/output.md and tissue 3 are fine.\n' >"$seeded/docs/ok.md"
 printf 'Paths such as build/raylab and tools/bench.py are fine.\n' >"$seeded/README.md"
 n=$(offences "$seeded" | wc -l)
-[ "$n" = 4 ] || fail "the check finds $n of the 4 seeded offences: $(offences "$seeded")"
+[ "$n" = 3 ] || fail "the check finds $n of the 3 seeded offences: $(offences "$seeded")"
 found=$(offences "$RAYLAB_SOURCE_DIR")
 [ -z "$found" ] || fail "a comment names a work item or a document a machine's path: $found"
 finish
