@@ -8,6 +8,9 @@ scenes="$RAYLAB_SOURCE_DIR/scenes"
 work=$(mktemp -d "${TMPDIR:-/tmp}/raylab-test.XXXXXX")
 trap 'rm -rf "$work"' EXIT INT TERM
 failures=0
+# The hang guards' multiplier (10 under an emulator): a bounded wait in a
+# test is a guard against a hang, never a timing (docs/testing.md, "Speed").
+scale=${RAYLAB_TEST_TIME_SCALE:-1}
 
 fail() {
   echo "FAIL: $*"

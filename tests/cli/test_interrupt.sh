@@ -45,7 +45,7 @@ slow="$scenes/doc/4.10-lights.rl"
 "$RAYLAB" -i"$slow" -oslow.tga -w400 -h300 -ar4 -at0 --progress 2>slow.err &
 pid=$!
 i=0
-while ! grep -q 'row [1-9]' slow.err 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+while ! grep -q 'row [1-9]' slow.err 2>/dev/null && [ $i -lt $((6000 * scale)) ]; do sleep 0.05; i=$((i + 1)); done
 kill -INT $pid
 wait $pid
 status=$?
@@ -70,9 +70,17 @@ cp keep.tga keep.orig
 "$RAYLAB" -i"$RAYLAB_SOURCE_DIR/tests/cli/slow.rl" -okeep.tga -w400 -h300 -ar4 -at0 --progress 2>keep.err &
 pid=$!
 i=0
-while ! grep -q 'row 0' keep.err 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+while ! grep -q 'row 0' keep.err 2>/dev/null && [ $i -lt $((6000 * scale)) ]; do sleep 0.05; i=$((i + 1)); done
 kill -INT $pid
-sleep 0.1
+# Two SIGINTs sent before the process runs would arrive as one: send the
+# second once the first is acknowledged (POSIX prints the notice; the ISO C
+# handler cannot, so there a pause has to do).
+if [ "${RAYLAB_PLATFORM:-posix}" = iso ]; then
+  sleep 0.1
+else
+  i=0
+  while ! grep -q 'stopping after this row' keep.err 2>/dev/null && [ $i -lt $((6000 * scale)) ]; do sleep 0.05; i=$((i + 1)); done
+fi
 kill -INT $pid 2>/dev/null
 wait $pid
 status=$?

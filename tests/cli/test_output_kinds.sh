@@ -84,7 +84,7 @@ with open(sys.argv[2], "wb") as out:
 ' sock got-sock.tga ready &
   server=$!
   i=0
-  while [ ! -e ready ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+  while [ ! -e ready ] && [ $i -lt $((6000 * scale)) ]; do sleep 0.05; i=$((i + 1)); done
   expect_status 0 "$RAYLAB" -i"$scene" -osock -ftga $size
   wait $server
   cmp -s got-sock.tga ref.tga || fail "a socket did not get the picture"

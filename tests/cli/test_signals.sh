@@ -72,10 +72,11 @@ if [ $iso = 0 ]; then
   only_output k out.tga
 fi
 
-# wait_for FILE PATTERN: until FILE has a line matching PATTERN (at most 60 s).
+# wait_for FILE PATTERN: until FILE has a line matching PATTERN (a hang guard:
+# 5 minutes times the time scale).
 wait_for() {
   i=0
-  while ! grep -q "$2" "$1" 2>/dev/null && [ $i -lt 1200 ]; do sleep 0.05; i=$((i + 1)); done
+  while ! grep -q "$2" "$1" 2>/dev/null && [ $i -lt $((6000 * scale)) ]; do sleep 0.05; i=$((i + 1)); done
 }
 
 # A real SIGKILL during the first row, then one more run: only the output.

@@ -25,11 +25,13 @@ read -r number <displayfd
 DISPLAY=:$number
 export DISPLAY
 
+# The waits below are hang guards (5 and 2 minutes, times the time scale),
+# not timings (docs/testing.md, "Speed: tests never depend on it").
 cp "$scenes/demo1.rl" demo.rl
 "$RAYLAB" -idemo.rl -oshown.ppm -w64 -h48 -d1 >raylab.out 2>raylab.err &
 pid=$!
 i=0
-while [ ! -f shown.ppm ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+while [ ! -f shown.ppm ] && [ $i -lt $((6000 * scale)) ]; do sleep 0.05; i=$((i + 1)); done
 [ -f shown.ppm ] || fail "raylab did not write shown.ppm: $(cat raylab.err)"
 window=$(xdotool search --name '^RayLab: demo.rl$' 2>/dev/null | head -n 1)
 [ -n "$window" ] || fail "no window titled 'RayLab: demo.rl'"
@@ -42,7 +44,7 @@ if [ -n "$window" ]; then
   "$send_event" key "$window" q || fail "cannot send a key"
 fi
 i=0
-while kill -0 $pid 2>/dev/null && [ $i -lt 200 ]; do sleep 0.05; i=$((i + 1)); done
+while kill -0 $pid 2>/dev/null && [ $i -lt $((2400 * scale)) ]; do sleep 0.05; i=$((i + 1)); done
 if kill -0 $pid 2>/dev/null; then
   kill $pid
   fail "raylab did not exit after the key"

@@ -44,11 +44,14 @@ xvfb_pid=
 driver_pid=
 failures=0
 # timeout ends a step that hangs, so that a failing test ends with a message.
+# They are hang guards, far above what a step takes on a loaded or emulated
+# machine (docs/testing.md, "Speed: tests never depend on it").
+scale=${RAYLAB_TEST_TIME_SCALE:-1}
 timeout=
 step=
 if command -v timeout >/dev/null 2>&1; then
-    timeout="timeout 60"
-    step="timeout 10"
+    timeout="timeout $((600 * scale))"
+    step="timeout $((120 * scale))"
 fi
 
 stop_driver() {
@@ -182,12 +185,12 @@ run_render_case() {
         show_windows
         return
     }
-    # Polled (up to about 5 s): nothing tells us when the driver has seen
-    # the Expose.
+    # Polled (a hang guard of a minute or more): nothing tells us when the
+    # driver has seen the Expose.
     tries=0
     until capture "$work/$case-remapped.ppm" && cmp -s "$work/$case-remapped.ppm" "$work/full.ppm"; do
         tries=$((tries + 1))
-        if [ "$tries" -gt 50 ] || ! xwininfo -id "$window" >/dev/null 2>&1; then
+        if [ "$tries" -gt $((600 * scale)) ] || ! xwininfo -id "$window" >/dev/null 2>&1; then
             fail "$case: the window did not repaint after being re-mapped"
             break
         fi
