@@ -5,6 +5,7 @@
 add_library(raylab_imgtools_common STATIC ${CMAKE_CURRENT_LIST_DIR}/imgtools_common.c)
 raylab_posix_target(raylab_imgtools_common)
 target_link_libraries(raylab_imgtools_common PUBLIC raylab_core)
+target_include_directories(raylab_imgtools_common PUBLIC ${PROJECT_SOURCE_DIR}/src)
 
 foreach(tool imgdiff:rl-imgdiff stripjoin:rl-join imgconv:rl-convert)
   string(REPLACE ":" ";" parts ${tool})

@@ -1,79 +1,30 @@
 /* Shared parts of the image tools (imgtools_common.h). */
 #include "imgtools_common.h"
 
-#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 int tool_output_open(tool_output *out, const char *path, rl_error *err)
 {
-    size_t length = strlen(path);
-    int fd;
+    int status;
     memset(out, 0, sizeof *out);
-    out->path = path;
-    out->temporary = malloc(length + 8);
-    if (!out->temporary) {
-        rl_error_set(err, srcloc_file(path), "out of memory");
+    if (output_destination_check(path, "the output", 0, err, &status) != 0 ||
+        output_destination_open(&out->destination, path, err) != 0)
         return -1;
-    }
-    memcpy(out->temporary, path, length);
-    memcpy(out->temporary + length, ".XXXXXX", 8);
-    fd = mkstemp(out->temporary);
-    if (fd < 0 || !(out->file = fdopen(fd, "wb"))) {
-        rl_error_set(err, srcloc_file(path), "cannot create a temporary file beside the output: %s",
-                     strerror(errno));
-        if (fd >= 0) {
-            close(fd);
-            unlink(out->temporary);
-        }
-        free(out->temporary);
-        out->temporary = NULL;
-        return -1;
-    }
+    out->file = out->destination.file;
     return 0;
-}
-
-/* mkstemp makes the file private (0600); the result should have the
- * permissions any new file gets. */
-static void give_usual_permissions(const char *path)
-{
-    mode_t mask = umask(022);
-    umask(mask);
-    chmod(path, 0666 & ~mask);
 }
 
 int tool_output_commit(tool_output *out, rl_error *err)
 {
-    int status = fclose(out->file);
     out->file = NULL;
-    if (status != 0) {
-        rl_error_set(err, srcloc_file(out->path), "cannot write the output: %s", strerror(errno));
-        tool_output_discard(out);
-        return -1;
-    }
-    give_usual_permissions(out->temporary);
-    if (rename(out->temporary, out->path) != 0) {
-        rl_error_set(err, srcloc_file(out->path), "cannot rename the finished output into place: %s",
-                     strerror(errno));
-        tool_output_discard(out);
-        return -1;
-    }
-    free(out->temporary);
-    out->temporary = NULL;
-    return 0;
+    return output_destination_commit(&out->destination, err);
 }
 
 void tool_output_discard(tool_output *out)
 {
-    if (out->file)
-        fclose(out->file);
     out->file = NULL;
-    if (out->temporary)
-        unlink(out->temporary);
-    free(out->temporary);
-    out->temporary = NULL;
+    output_destination_discard(&out->destination);
 }
 
 int tool_output_format(const char *path, const char *name, image_format fallback, image_format *format,

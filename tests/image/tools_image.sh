@@ -134,7 +134,7 @@ expect_line err.txt "s2.ppm: error: this strip is a ppm file but s1.tga is tga: 
 head -c 100 s3.tga >cut.tga
 expect_exit 2 "$TOOLS/rl-join" broken.tga s1.tga cut.tga
 [ ! -e broken.tga ] || fail "a failed join created its output"
-[ -z "$(ls | grep 'XXXXXX\|\.tga\.')" ] || fail "temporary files left: $(ls)"
+[ -z "$(ls -A | grep 'XXXXXX\|\.tga\.\|raylab-')" ] || fail "temporary files left: $(ls -A)"
 expect_exit 2 "$TOOLS/rl-join" only.tga
 
 # ---- rl-convert ----
@@ -145,5 +145,32 @@ expect_line err.txt "out.img: error: 'gif' is not an image format (iff, tga, ppm
 expect_exit 0 "$TOOLS/rl-convert" a.ppm out.img tga
 same_bytes a.tga out.img "rl-convert with a format name"
 expect_exit 2 "$TOOLS/rl-convert" a.ppm
-[ -z "$(ls | grep 'XXXXXX\|\.img\.\|\.gif')" ] || fail "temporary files left: $(ls)"
+[ -z "$(ls -A | grep 'XXXXXX\|\.img\.\|\.gif\|raylab-')" ] || fail "temporary files left: $(ls -A)"
+
+# ---- outputs by kind, as raylab's (docs/output.md) ----
+# A symbolic link: its target gets the picture, the link stays a link.
+printf 'earlier\n' >target.tga
+ln -s target.tga link.tga
+expect_exit 0 "$TOOLS/rl-convert" a.ppm link.tga
+[ -L link.tga ] || fail "rl-convert replaced the symbolic link with a file"
+same_bytes a.tga target.tga "rl-convert through a symbolic link"
+expect_exit 0 "$TOOLS/rl-join" link.tga s1.tga s2.tga s3.tga
+[ -L link.tga ] || fail "rl-join replaced the symbolic link with a file"
+same_bytes a.tga target.tga "rl-join through a symbolic link"
+# A FIFO is written directly, not replaced by a file.
+mkfifo pipe.tga
+cat pipe.tga >from-pipe.tga &
+reader=$!
+expect_exit 0 "$TOOLS/rl-join" pipe.tga s1.tga s2.tga s3.tga
+wait $reader
+[ -p pipe.tga ] || fail "rl-join replaced the FIFO with a file"
+same_bytes a.tga from-pipe.tga "rl-join into a FIFO"
+# Standard output, with the format named.
+"$TOOLS/rl-convert" a.ppm - tga >stdout.tga 2>err.txt || fail "rl-convert to standard output failed: $(cat err.txt)"
+same_bytes a.tga stdout.tga "rl-convert to standard output"
+# A directory is refused before anything is read.
+mkdir folder.tga
+expect_exit 2 "$TOOLS/rl-convert" a.ppm folder.tga
+[ -d folder.tga ] || fail "rl-convert touched the directory"
+[ -z "$(ls -A | grep 'raylab-')" ] || fail "temporary files left: $(ls -A)"
 echo "tools_image: all checks pass"
