@@ -148,6 +148,9 @@ expect_exit 2 "$TOOLS/rl-convert" a.ppm
 [ -z "$(ls -A | grep 'XXXXXX\|\.img\.\|\.gif\|raylab-')" ] || fail "temporary files left: $(ls -A)"
 
 # ---- outputs by kind, as raylab's (docs/output.md) ----
+# The ISO C platform layer cannot tell one kind of file from another
+# (docs/portability.md): standard output and the directory only there.
+if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
 # A symbolic link: its target gets the picture, the link stays a link.
 printf 'earlier\n' >target.tga
 ln -s target.tga link.tga
@@ -165,6 +168,7 @@ expect_exit 0 "$TOOLS/rl-join" pipe.tga s1.tga s2.tga s3.tga
 wait $reader
 [ -p pipe.tga ] || fail "rl-join replaced the FIFO with a file"
 same_bytes a.tga from-pipe.tga "rl-join into a FIFO"
+fi
 # Standard output, with the format named.
 "$TOOLS/rl-convert" a.ppm - tga >stdout.tga 2>err.txt || fail "rl-convert to standard output failed: $(cat err.txt)"
 same_bytes a.tga stdout.tga "rl-convert to standard output"
