@@ -2,6 +2,9 @@
 """RayLab's speed/accuracy benchmark (docs/performance.md). Not a test.
 
     tools/bench.py [--build DIR] [--out DIR] [--only aa,soft,recdepth,pov] [--write-docs]
+                   [--baseline DIR] [--profile-build DIR] [--profile-baseline DIR]
+
+(--only takes any of aa, soft, recdepth, pov, ipr, profile, scaling, load.)
 
 Renders the scenes of scenes/bench/ (and the 80 000-triangle mesh that
 tools/gen-mesh makes) and prints Markdown tables:
@@ -15,11 +18,29 @@ tools/gen-mesh makes) and prints Markdown tables:
             tools/rl2pov.py and rendered single-threaded (+WT1), our CPU time
             over POV-Ray's; and, at level 3 / threshold 0.3 against POV-Ray's
             method 2 (+AM2 +A0.3 +R4), rays per pixel and error of each
-            against its own exhaustive reference
+            against its own exhaustive reference; and every ray we trace
+            (camera, shadow, reflected, refracted) per CPU second, and the
+            instructions per ray (the whole process's instructions, counted by
+            `perf stat -e instructions` or, where the CPU's counters are not
+            available, valgrind's callgrind)
+  profile   (not in the default list) where the instructions go: callgrind of
+            the whole process of each bench scene, each source line's own
+            instructions summed by what it does (traversal, primitive tests,
+            shading, parsing...), per ray; needs valgrind and a build with -g
+            (--profile-build, default --build: -g does not change the code)
+  ipr       (not in the default list) instructions per ray of every bench
+            scene, with --baseline DIR's raylab beside (before/after tables)
+  scaling   (not in the default list) 9 against 10 000 spheres: the same
+            picture size and the same covered fraction of it (a k x k grid of
+            spheres of radius 0.4 / k of the grid's width), the cost ratio
+            in CPU seconds and in instructions of the whole process
+  load      (not in the default list) the 80 000-triangle mesh scene parsed and
+            prepared (-w1 -h1 -fnone): MB of scene text per CPU second
 
 CPU time is the user + system time of the whole process (parsing included),
-from getrusage of the child. --write-docs replaces the tables between the
-<!-- bench:NAME --> markers of docs/performance.md.
+from getrusage of the child. Instruction counts do not depend on the load
+of the machine; CPU seconds do, a little. --write-docs replaces the tables
+between the <!-- bench:NAME --> markers of docs/performance.md.
 """
 import argparse
 import json
@@ -93,12 +114,133 @@ def run_timed(command, cwd=None):
     return cpu, done
 
 
+_PERF_WORKS = None
+
+
+def count_instructions(command, cwd=None):
+    """(instructions of the whole process, "perf" or "callgrind"), or (None, why)."""
+    global _PERF_WORKS
+    if _PERF_WORKS is not False and shutil.which("perf"):
+        done = subprocess.run(["perf", "stat", "-x,", "-e", "instructions:u"] + command, cwd=cwd,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        for line in done.stderr.decode(errors="replace").splitlines():
+            fields = line.split(",")
+            if len(fields) > 2 and fields[2].startswith("instructions") and fields[0].isdigit():
+                _PERF_WORKS = True
+                return int(fields[0]), "perf"
+        _PERF_WORKS = False  # "<not supported>": a virtual machine without counters
+    if not shutil.which("valgrind"):
+        return None, "neither perf's counters nor valgrind"
+    done = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null"] + command, cwd=cwd,
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    match = re.search(r"Collected : (\d+)", done.stderr.decode(errors="replace"))
+    if done.returncode != 0 or not match:
+        raise SystemExit("bench: callgrind of %s failed" % " ".join(command))
+    return int(match.group(1)), "callgrind"
+
+
+# ---- where the instructions go (callgrind, a build with -g) ----
+
+# (category, file pattern, function pattern or None); the first match wins.
+PROFILE_RULES = [
+    ("soft lights", r"src/shade/lighting\.c$", r"^(light_disc_|concentric_disc)"),
+    ("fog", r"src/shade/lighting\.c$", r"^fog_"),
+    ("CSG", r"src/geom/csg\.c$", None),
+    ("image maps", r"src/shade/imagemap\.c$", None),
+    ("patterns, colormaps, warps", r"src/shade/(pattern.*|noise|colormap|warp)\.c$", None),
+    ("parsing", r"src/parse/", None),
+    ("traversal", r"src/geom/bvh\.c$", r"^bvh_ray_"),
+    ("hierarchy build and preparation", r"src/geom/bvh\.c$", None),
+    ("traversal", r"src/geom/world\.c$", r"^(entry_intersect|consider_entry|search_|enters_root|scene_intersect|"
+     r"filter_through|blocks|transmi|scene_transmission)"),
+    ("hierarchy build and preparation", r"src/geom/world\.c$", None),
+    ("traversal", r"src/geom/bvh\.h$", None),
+    ("traversal", r"src/geom/trianglelist\.c$", r"^(mesh_search_init|search_|mesh_hit|trianglelist_intersect|"
+     r"trianglelist_any_hit)"),
+    ("primitive tests and surface points", r"src/geom/trianglelist\.c$", r"^trianglelist_(surface_point|normal)"),
+    ("hierarchy build and preparation", r"src/geom/trianglelist\.c$", None),
+    ("primitive tests and surface points", r"src/geom/", None),
+    ("shading (lights, texture, secondary rays)", r"src/(shade|render/trace\.c)", None),
+    ("camera, anti-aliasing, pixels, output", r"src/(render|image|app|display|platform)/", None),
+    ("vector maths (inline headers)", r"include/raylab/|src/util/", None),
+    ("C maths library (pow, sqrt, ...)", r"libm[.-]|/math/|sysdeps/ieee754", None),
+    ("C library (malloc, strtod, stdio)", r".", None),
+]
+
+FUNCTION_START = re.compile(r"^(?:static\s+)?(?:inline\s+)?(?:const\s+)?[A-Za-z_][\w\s\*]*?\b(\w+)\s*\([^;]*$")
+
+
+def function_lines(path):
+    """Sorted (first line, name) of the function definitions of a C file."""
+    starts = []
+    try:
+        with open(path, errors="replace") as f:
+            for number, line in enumerate(f, 1):
+                match = FUNCTION_START.match(line)
+                if match and not line.startswith(("typedef", "return", "else", "struct", "enum")):
+                    starts.append((number, match.group(1)))
+    except OSError:
+        pass
+    return starts
+
+
+def callgrind_line_costs(path):
+    """{(source file, line): own instructions} from a callgrind file written with
+    --compress-strings=no --compress-pos=no (inlined code counted in its own file)."""
+    costs = {}
+    file_name = function_file = ""
+    skip_next = False
+    with open(path, errors="replace") as f:
+        for line in f:
+            if line[:1].isdigit():
+                if skip_next:  # the inclusive cost of a call, not the line's own
+                    skip_next = False
+                    continue
+                fields = line.split()
+                if len(fields) >= 2:
+                    key = (file_name, int(fields[0]))
+                    costs[key] = costs.get(key, 0) + int(fields[1])
+            elif line.startswith("fl="):
+                file_name = function_file = line[3:].strip()
+            elif line.startswith(("fi=", "fe=")):
+                file_name = line[3:].strip()
+            elif line.startswith("fn="):
+                file_name = function_file
+            elif line.startswith("calls="):
+                skip_next = True
+    return costs
+
+
+def categorise(costs):
+    """{category: instructions}, each source line by the function that holds it."""
+    functions = {}
+    totals = {}
+    for (source, number), cost in costs.items():
+        relative = os.path.relpath(source, TOP) if os.path.isabs(source) else source
+        if source not in functions and re.search(r"src/.*\.[ch]$", relative):
+            functions[source] = function_lines(source if os.path.isabs(source) else os.path.join(TOP, source))
+        name = ""
+        for start, fn in functions.get(source, []):
+            if start > number:
+                break
+            name = fn
+        for category, file_pattern, function_pattern in PROFILE_RULES:
+            if re.search(file_pattern, relative) and (function_pattern is None or re.search(function_pattern, name)):
+                totals[category] = totals.get(category, 0) + cost
+                break
+    return totals
+
+
 class Bench:
     def __init__(self, args):
         self.raylab = os.path.join(os.path.abspath(args.build), "src", "raylab")
         if not os.access(self.raylab, os.X_OK):
             raise SystemExit("bench: no %s: build first" % self.raylab)
         self.out = os.path.abspath(args.out)
+        self.baseline = os.path.join(os.path.abspath(args.baseline), "src", "raylab") if args.baseline else None
+        self.profile_raylab = os.path.join(os.path.abspath(args.profile_build or args.build), "src", "raylab")
+        self.profile_baseline = (os.path.join(os.path.abspath(args.profile_baseline), "src", "raylab")
+                                 if args.profile_baseline else None)
         os.makedirs(self.out, exist_ok=True)
         self.scene_paths = {}
         for name in SCENES:
@@ -172,6 +314,123 @@ class Bench:
                 "inf" if psnr == float("inf") else "%.1f" % psnr, largest))
         return "\n".join(lines)
 
+    # ---- instructions per ray ----
+    def instructions_per_ray(self, raylab, scene, flags, rays=None):
+        """("1 234", counter) for the whole process of raylab on scene, or ("-", why)."""
+        image = os.path.join(self.out, "%s-count.ppm" % scene)
+        stats = os.path.join(self.out, "%s-count.json" % scene)
+        command = [raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm", "--quiet", "--stats=" + stats] + flags
+        count, counter = count_instructions(command)
+        if count is None:
+            return "-", counter
+        if rays is None:
+            with open(stats) as f:
+                rays = json.load(f)["total_rays"]
+        return "%.0f" % (count / rays), counter
+
+    def ipr(self):
+        builds = [("before", self.baseline)] if self.baseline else []
+        builds.append(("after" if self.baseline else "instructions per ray", self.raylab))
+        lines = ["| scene | rays | " + " | ".join(name for name, _ in builds) + " |",
+                 "| --- | --- |" + " --- |" * len(builds)]
+        for scene in SCENES:
+            flags = ["-ar3", "-at0.3"] if scene == "aa" else []
+            _, stats, _ = self.render(scene, "ipr", flags)
+            cells = [self.instructions_per_ray(raylab, scene, flags)[0] for _, raylab in builds]
+            lines.append("| %s | %d | %s |" % (scene, stats["total_rays"], " | ".join(cells)))
+        return "\n".join(lines)
+
+    # ---- where the instructions go ----
+    def profile_of(self, raylab, scene, flags):
+        out = os.path.join(self.out, "%s-callgrind.out" % scene)
+        image = os.path.join(self.out, "%s-profile.ppm" % scene)
+        stats = os.path.join(self.out, "%s-profile.json" % scene)
+        done = subprocess.run(["valgrind", "--tool=callgrind", "--compress-strings=no", "--compress-pos=no",
+                               "--callgrind-out-file=" + out, raylab, "-i" + self.scene_paths[scene], "-o" + image,
+                               "-fppm", "--quiet", "--stats=" + stats] + flags,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        if done.returncode != 0:
+            raise SystemExit("bench: callgrind of %s failed:\n%s" % (scene, done.stderr.decode(errors="replace")))
+        with open(stats) as f:
+            rays = json.load(f)["total_rays"]
+        totals = categorise(callgrind_line_costs(out))
+        os.remove(out)
+        return totals, rays
+
+    def profile(self):
+        if not shutil.which("valgrind"):
+            return "valgrind is not installed (apt-get install valgrind): no profile."
+        builds = [("before", self.profile_baseline)] if self.profile_baseline else []
+        builds.append(("after" if builds else "", self.profile_raylab))
+        results = {}
+        for scene in SCENES:
+            flags = ["-ar3", "-at0.3"] if scene == "aa" else []
+            for tag, raylab in builds:
+                results[scene, tag] = self.profile_of(raylab, scene, flags)
+        categories = [c for c, _, _ in PROFILE_RULES]
+        categories = [c for i, c in enumerate(categories) if c not in categories[:i]]
+        heads = [("%s %s" % (scene, tag)).strip() for scene in SCENES for tag, _ in builds]
+        lines = ["Instructions per ray (every ray traced), by what the source line does:", "",
+                 "| | " + " | ".join(heads) + " |", "| --- |" + " --- |" * len(heads)]
+        for category in categories + ["total"]:
+            cells = []
+            for scene in SCENES:
+                for tag, _ in builds:
+                    totals, rays = results[scene, tag]
+                    cost = sum(totals.values()) if category == "total" else totals.get(category, 0)
+                    cells.append("%.0f" % (cost / rays) if cost else "0")
+            lines.append("| %s | %s |" % (category, " | ".join(cells)))
+        return "\n".join(lines)
+
+    # ---- scaling with the number of objects ----
+    def sphere_grid_scene(self, k):
+        path = os.path.join(self.out, "grid%d.rl" % (k * k))
+        lines = ["# %d x %d spheres covering the same part of the picture (tools/bench.py)." % (k, k),
+                 "Globals: picwidth 320 picheight 240 :end",
+                 "Plane: normal 0 -1 0 offset -1 texture: color 0.8 0.8 0.8 :end :end",
+                 "Light: location -6 -12 8 :end",
+                 "Camera: location 0 -16 0 viewpoint 0 0 0 :end"]
+        step = 10.0 / k
+        for i in range(k):
+            for j in range(k):
+                lines.append("Sphere: centre %.6f 0 %.6f radius %.6f texture: color %.2f %.2f 0.5 phong 0.5 :end :end" % (
+                    -5.0 + step * (i + 0.5), -5.0 + step * (j + 0.5), 0.4 * step, 0.3 + 0.7 * i / k, 0.3 + 0.7 * j / k))
+        with open(path, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        self.scene_paths["grid%d" % (k * k)] = path
+        return "grid%d" % (k * k)
+
+    def scaling(self):
+        lines = ["| spheres | CPU s | instructions | rays | instructions per ray |", "| --- | --- | --- | --- | --- |"]
+        results = []
+        for k in (3, 100):
+            scene = self.sphere_grid_scene(k)
+            runs = [self.render(scene, "scale", []) for _ in range(7)]
+            cpu = min(run[0] for run in runs)
+            rays = runs[0][1]["total_rays"]
+            image = os.path.join(self.out, "%s-count.ppm" % scene)
+            count, counter = count_instructions([self.raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm",
+                                                 "--quiet"])
+            results.append((cpu, count))
+            lines.append("| %d | %.3f | %s | %d | %s |" % (k * k, cpu, "-" if count is None else "%d" % count, rays,
+                                                          "-" if count is None else "%.0f" % (count / rays)))
+        (cpu9, count9), (cpu10k, count10k) = results
+        lines += ["", "10 000 spheres cost %.2fx the CPU time of 9%s." % (
+            cpu10k / cpu9, "" if count9 is None else " and %.2fx the instructions (%s)" % (count10k / count9, counter))]
+        return "\n".join(lines)
+
+    # ---- loading ----
+    def load(self):
+        lines = ["| scene | MB | CPU s | MB per CPU s | instructions per byte |", "| --- | --- | --- | --- | --- |"]
+        path = self.scene_paths["mesh"]
+        size = os.path.getsize(path)
+        command = [self.raylab, "-i" + path, "-w1", "-h1", "-fnone", "--quiet"]
+        cpu = min(run_timed(command)[0] for _ in range(7))
+        count, _ = count_instructions(command)
+        lines.append("| mesh (80 000 triangles, parsed and prepared) | %.2f | %.3f | %.0f | %s |" % (
+            size / 1e6, cpu, size / 1e6 / cpu, "-" if count is None else "%.0f" % (count / size)))
+        return "\n".join(lines)
+
     # ---- POV-Ray ----
     def pov_render(self, scene, tag, flags):
         pov = os.path.join(self.out, scene + ".pov")
@@ -196,14 +455,24 @@ class Bench:
         version = subprocess.run(["povray", "--version"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
         name = [l for l in version.stdout.decode(errors="replace").splitlines() if l.startswith("POV-Ray")]
         lines = ["POV-Ray: %s" % (name[0].strip() if name else "unknown version"), "",
-                 "| scene | our CPU s | POV-Ray CPU s | ours / POV-Ray |", "| --- | --- | --- | --- |"]
+                 "| scene | our CPU s | POV-Ray CPU s | ours / POV-Ray | our rays | rays per CPU s | "
+                 "instructions per ray |", "| --- | --- | --- | --- | --- | --- | --- |"]
+        ratios, counters = [], set()
         for scene in SCENES:
             flags = ["-ar3", "-at0.3"] if scene == "aa" else []
             pov_flags = ["+AM2", "+A0.3", "+R4"] if scene == "aa" else ["-A"]
-            ours = min(self.render(scene, "pov-match", flags)[0] for _ in range(7))
+            runs = [self.render(scene, "pov-match", flags) for _ in range(7)]
+            ours = min(run[0] for run in runs)
+            rays = runs[0][1]["total_rays"]
             theirs = min(self.pov_render(scene, "plain", pov_flags)[0] for _ in range(7))
-            lines.append("| %s (%s) | %.3f | %.3f | %.2f |" % (scene, DESCRIPTIONS[scene], ours, theirs,
-                                                               ours / theirs))
+            per_ray, counter = self.instructions_per_ray(self.raylab, scene, flags, rays)
+            counters.add(counter)
+            ratios.append(ours / theirs)
+            lines.append("| %s (%s) | %.3f | %.3f | %.2f | %d | %.0f | %s |" % (
+                scene, DESCRIPTIONS[scene], ours, theirs, ours / theirs, rays, rays / ours, per_ray))
+        lines += ["", "Geometric mean of ours / POV-Ray: %.2f. Rays: every ray traced (camera, shadow, reflected, "
+                      "refracted); instructions: the whole process's (parsing included), counted by %s." % (
+                          math.exp(sum(math.log(r) for r in ratios) / len(ratios)), " and ".join(sorted(counters)))]
         lines += ["", "Anti-aliasing at level 3 / threshold 0.3 against POV-Ray's method 2 (+AM2 +A0.3 +R4), each "
                       "compared with its own exhaustive reference (ours: -ar4 -at0; POV-Ray: +AM2 +A0.0 +R5):", "",
                   "| scene | our rays/pixel | our PSNR dB | POV-Ray rays/pixel | POV-Ray PSNR dB |",
@@ -243,6 +512,9 @@ def main():
     parser.add_argument("--out", default=os.path.join(TOP, "build", "bench"))
     parser.add_argument("--only", default="aa,soft,recdepth,pov")
     parser.add_argument("--write-docs", action="store_true")
+    parser.add_argument("--baseline", help="a build to count instructions per ray of beside --build's (ipr)")
+    parser.add_argument("--profile-build", help="a build with -g for the profile (default: --build)")
+    parser.add_argument("--profile-baseline", help="a build with -g to profile beside --profile-build")
     args = parser.parse_args()
     bench = Bench(args)
     sections = {}
