@@ -4,7 +4,7 @@
     tools/bench.py [--build DIR] [--out DIR] [--only aa,soft,recdepth,pov] [--write-docs]
                    [--baseline DIR] [--profile-build DIR] [--profile-baseline DIR]
 
-(--only takes any of aa, soft, recdepth, pov, ipr, profile, scaling, load.)
+(--only takes any of aa, soft, recdepth, pov, povcpu, ipr, profile, scaling, load.)
 
 Renders the scenes of scenes/bench/ (and the 80 000-triangle mesh that
 tools/gen-mesh makes) and prints Markdown tables:
@@ -23,6 +23,8 @@ tools/gen-mesh makes) and prints Markdown tables:
             instructions per ray (the whole process's instructions, counted by
             `perf stat -e instructions` or, where the CPU's counters are not
             available, valgrind's callgrind)
+  povcpu    (not in the default list) the pov section's CPU-time table alone,
+            with --baseline DIR's CPU time beside (its runs interleaved)
   profile   (not in the default list) where the instructions go: callgrind of
             the whole process of each bench scene, each source line's own
             instructions summed by what it does (traversal, primitive tests,
@@ -254,11 +256,11 @@ class Bench:
             else:
                 self.scene_paths[name] = os.path.join(TOP, "scenes", "bench", name + ".rl")
 
-    def render(self, scene, tag, flags):
-        """Renders with raylab; returns (cpu seconds, stats dict, image path)."""
+    def render(self, scene, tag, flags, raylab=None):
+        """Renders with raylab (default --build's); returns (cpu seconds, stats dict, image path)."""
         image = os.path.join(self.out, "%s-%s.ppm" % (scene, tag))
         stats = os.path.join(self.out, "%s-%s.json" % (scene, tag))
-        command = [self.raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm", "--quiet",
+        command = [raylab or self.raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm", "--quiet",
                    "--stats=" + stats] + flags
         cpu, _ = run_timed(command)
         with open(stats) as f:
@@ -449,30 +451,53 @@ class Bench:
         samples_per_pixel = (int(match.group(1)) + int(match.group(2))) / (320 * 240) if match else float("nan")
         return cpu, samples_per_pixel, image
 
+    def pov_cpu_table(self):
+        """Our CPU time over POV-Ray's per bench scene (best of seven runs, ours and
+        POV-Ray's interleaved), with --baseline's beside when given."""
+        before = ["before: CPU s", "before / POV-Ray"] if self.baseline else []
+        heads = (["scene", "POV-Ray CPU s"] + before +
+                 ["our CPU s", "ours / POV-Ray", "our rays", "rays per CPU s", "instructions per ray"])
+        lines = ["| " + " | ".join(heads) + " |", "|" + " --- |" * len(heads)]
+        ratios, before_ratios, counters = [], [], set()
+        for scene in SCENES:
+            flags = ["-ar3", "-at0.3"] if scene == "aa" else []
+            pov_flags = ["+AM2", "+A0.3", "+R4"] if scene == "aa" else ["-A"]
+            ours, theirs, old = [], [], []
+            for _ in range(7):
+                if self.baseline:
+                    old.append(self.render(scene, "pov-before", flags, self.baseline)[0])
+                run = self.render(scene, "pov-match", flags)
+                ours.append(run[0])
+                rays = run[1]["total_rays"]
+                theirs.append(self.pov_render(scene, "plain", pov_flags)[0])
+            ours, theirs = min(ours), min(theirs)
+            per_ray, counter = self.instructions_per_ray(self.raylab, scene, flags, rays)
+            counters.add(counter)
+            ratios.append(ours / theirs)
+            cells = ["%s (%s)" % (scene, DESCRIPTIONS[scene]), "%.3f" % theirs]
+            if self.baseline:
+                before_ratios.append(min(old) / theirs)
+                cells += ["%.3f" % min(old), "%.2f" % (min(old) / theirs)]
+            cells += ["%.3f" % ours, "%.2f" % (ours / theirs), "%d" % rays, "%.0f" % (rays / ours), per_ray]
+            lines.append("| " + " | ".join(cells) + " |")
+        mean = lambda rs: math.exp(sum(math.log(r) for r in rs) / len(rs))
+        lines += ["", "Geometric mean of ours / POV-Ray: %.2f%s. Rays: every ray traced (camera, shadow, reflected, "
+                      "refracted); instructions: the whole process's (parsing included), counted by %s." % (
+                          mean(ratios), " (before: %.2f)" % mean(before_ratios) if self.baseline else "",
+                          " and ".join(sorted(counters)))]
+        return "\n".join(lines)
+
+    def povcpu(self):
+        if not shutil.which("povray"):
+            return "POV-Ray is not installed (apt-get install povray): no comparison."
+        return self.pov_cpu_table()
+
     def pov(self):
         if not shutil.which("povray"):
             return "POV-Ray is not installed (apt-get install povray): no comparison."
         version = subprocess.run(["povray", "--version"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
         name = [l for l in version.stdout.decode(errors="replace").splitlines() if l.startswith("POV-Ray")]
-        lines = ["POV-Ray: %s" % (name[0].strip() if name else "unknown version"), "",
-                 "| scene | our CPU s | POV-Ray CPU s | ours / POV-Ray | our rays | rays per CPU s | "
-                 "instructions per ray |", "| --- | --- | --- | --- | --- | --- | --- |"]
-        ratios, counters = [], set()
-        for scene in SCENES:
-            flags = ["-ar3", "-at0.3"] if scene == "aa" else []
-            pov_flags = ["+AM2", "+A0.3", "+R4"] if scene == "aa" else ["-A"]
-            runs = [self.render(scene, "pov-match", flags) for _ in range(7)]
-            ours = min(run[0] for run in runs)
-            rays = runs[0][1]["total_rays"]
-            theirs = min(self.pov_render(scene, "plain", pov_flags)[0] for _ in range(7))
-            per_ray, counter = self.instructions_per_ray(self.raylab, scene, flags, rays)
-            counters.add(counter)
-            ratios.append(ours / theirs)
-            lines.append("| %s (%s) | %.3f | %.3f | %.2f | %d | %.0f | %s |" % (
-                scene, DESCRIPTIONS[scene], ours, theirs, ours / theirs, rays, rays / ours, per_ray))
-        lines += ["", "Geometric mean of ours / POV-Ray: %.2f. Rays: every ray traced (camera, shadow, reflected, "
-                      "refracted); instructions: the whole process's (parsing included), counted by %s." % (
-                          math.exp(sum(math.log(r) for r in ratios) / len(ratios)), " and ".join(sorted(counters)))]
+        lines = ["POV-Ray: %s" % (name[0].strip() if name else "unknown version"), "", self.pov_cpu_table()]
         lines += ["", "Anti-aliasing at level 3 / threshold 0.3 against POV-Ray's method 2 (+AM2 +A0.3 +R4), each "
                       "compared with its own exhaustive reference (ours: -ar4 -at0; POV-Ray: +AM2 +A0.0 +R5):", "",
                   "| scene | our rays/pixel | our PSNR dB | POV-Ray rays/pixel | POV-Ray PSNR dB |",
