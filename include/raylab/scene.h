@@ -148,4 +148,11 @@ const char *scene_keep_string(scene *s, const char *text);
  * Relative paths are tried as given, then beside the scene file. */
 const raster *scene_load_image(scene *s, const char *path, image_format format, srcloc loc, rl_error *err);
 
+/* The path to open for a file the scene names, by the rule of the images:
+ * as given when it exists (from the current directory), else beside the
+ * scene file when it exists there, else as given (so that opening it
+ * fails with the name as written). The result lives as long as the scene;
+ * NULL only when out of memory. */
+const char *scene_find_file(scene *s, const char *path);
+
 #endif

@@ -6,6 +6,10 @@ target_sources(raylab_core PRIVATE
   box.c
   triangle.c
   trianglelist.c
+  mesh_reader.c
+  mesh_stl.c
+  mesh_obj.c
+  mesh_ply.c
   disc.c
   cylinder.c
   cone.c

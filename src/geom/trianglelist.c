@@ -1,12 +1,16 @@
 /* 4.2.6 Trianglelist: "trianglelists consume less memory ... and are
- * faster". The parser appends corners; prepare() shares identical vertices,
- * drops zero-area triangles and builds a compact hierarchy in object space
- * (float bounds rounded outward, double vertices), which intersect()
- * traverses with the watertight triangle test. */
+ * faster". Triangles go straight into the mesh as they are read: each
+ * corner becomes a shared vertex (found through a hash table while the list
+ * is built), each triangle three vertex indices. prepare() drops zero-area
+ * triangles and the vertices no triangle uses, computes the vertex normals
+ * of a `smooth` list and builds a compact hierarchy in object space (float
+ * bounds rounded outward, double vertices), which intersect() traverses
+ * with the watertight triangle test. */
 #include "geom/trianglelist.h"
 
 #include <float.h>
 #include <limits.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,15 +18,6 @@
 #include "geom/bvh.h"
 #include "geom/triangle.h"
 #include "util/grow.h"
-
-/* Vertex and node indices are 32-bit to keep the budget of 64 bytes per
- * triangle; every vertex index must fit, hence the cap. */
-#define TRIANGLELIST_MAX_TRIANGLES (INT_MAX / 3)
-
-/* A triangle as written, until prepare. */
-typedef struct added_triangle {
-    vec3 corner[3];
-} added_triangle;
 
 typedef struct mesh_triangle {
     uint32_t vertex[3];
@@ -37,16 +32,36 @@ typedef struct mesh_node {
     uint32_t count; /* leaf: triangles (> 0); inner: 0 */
 } mesh_node;
 
+/* The vertex table of a list being built: open addressing, at most half
+ * full; and in front of it the vertices met lately, by hash (a file names a
+ * vertex again soon after, in the next triangles or the next row). Each
+ * entry holds a vertex index and the high half of its hash as a tag, so
+ * that an entry of another vertex is passed over without reading the
+ * vertex: cache misses are most of the cost of sharing. */
+#define VERTEX_RECENT_SIZE 4096
+#define VERTEX_ENTRY_EMPTY UINT64_MAX
+
+typedef struct vertex_table {
+    uint64_t *slots;  /* tag << 32 | index, or VERTEX_ENTRY_EMPTY */
+    size_t mask;      /* slot count - 1; 0 when there is no table */
+    uint64_t *recent; /* VERTEX_RECENT_SIZE entries */
+} vertex_table;
+
 struct trianglelist_shape {
     object base;
-    added_triangle *added; /* freed by prepare */
-    int added_count, added_capacity;
     long total_added, degenerate_count;
-    int prepared;
+    int prepared, smooth;
     vec3 *vertices;
     long vertex_count;
+    int vertex_capacity;
+    /* NULL, or one unit normal a vertex (12 bytes, beside vertices): the
+     * file's, or 0 0 0 for none. After prepare only in a smooth list, where
+     * prepare computed the missing ones. */
+    float (*normals)[3];
     mesh_triangle *triangles;
     long triangle_count;
+    int triangle_capacity;
+    vertex_table table; /* while building; freed by prepare */
     mesh_node *nodes;
     long node_count;
     bbox local_bounds;
@@ -67,11 +82,6 @@ static vec3 mesh_corner(const trianglelist_shape *list, long triangle, int k)
 
 /* ---- vertex sharing ---------------------------------------------------- */
 
-typedef struct vertex_table {
-    uint32_t *slots; /* vertex index, or UINT32_MAX when empty */
-    size_t mask;
-} vertex_table;
-
 /* splitmix64's finaliser (Steele, Lea and Flood 2014): a cheap mix whose
  * every input bit affects every output bit. */
 static uint64_t mix_bits(uint64_t x)
@@ -91,9 +101,22 @@ static uint64_t double_bits(double d)
     return bits;
 }
 
-static uint64_t vertex_hash(vec3 p)
+static uint32_t float_bits(float f)
 {
-    return mix_bits(double_bits(p.x) ^ mix_bits(double_bits(p.y) ^ mix_bits(double_bits(p.z))));
+    uint32_t bits;
+    memcpy(&bits, &f, sizeof bits);
+    return bits;
+}
+
+static int normal_is_none(const float n[3]) { return n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f; }
+
+/* A vertex without a normal hashes as its position alone. */
+static uint64_t vertex_hash(vec3 p, const float n[3])
+{
+    uint64_t h = mix_bits(double_bits(p.x) ^ mix_bits(double_bits(p.y) ^ mix_bits(double_bits(p.z))));
+    if (!normal_is_none(n))
+        h = mix_bits(h ^ ((uint64_t)float_bits(n[0]) << 32 | float_bits(n[1])) ^ mix_bits(float_bits(n[2])));
+    return h;
 }
 
 /* -0 and +0 are one point: stored as +0 so that they share a vertex; every
@@ -103,85 +126,155 @@ static vec3 canonical_vertex(vec3 p)
     return vec3_make(p.x == 0.0 ? 0.0 : p.x, p.y == 0.0 ? 0.0 : p.y, p.z == 0.0 ? 0.0 : p.z);
 }
 
+/* The unit normal as floats, or 0 0 0 when there is none (NULL, zero or
+ * not finite). Float keeps 12 bytes a vertex: its direction is good to
+ * about 1e-7 radians, far below what 8-bit shading can show. */
+static void unit_float_normal(const vec3 *n, float out[3])
+{
+    vec3 u;
+    int k;
+    out[0] = out[1] = out[2] = 0.0f;
+    if (!n || !isfinite(n->x) || !isfinite(n->y) || !isfinite(n->z) || vec3_max_abs(*n) == 0.0)
+        return;
+    u = vec3_normalize(*n);
+    out[0] = (float)u.x;
+    out[1] = (float)u.y;
+    out[2] = (float)u.z;
+    for (k = 0; k < 3; k++)
+        if (out[k] == 0.0f)
+            out[k] = 0.0f; /* -0 is +0, as for positions */
+}
+
 static int same_bits(vec3 a, vec3 b)
 {
     return double_bits(a.x) == double_bits(b.x) && double_bits(a.y) == double_bits(b.y) &&
            double_bits(a.z) == double_bits(b.z);
 }
 
-static int vertex_table_init(vertex_table *table, long max_vertices)
+static const float no_normal[3] = {0.0f, 0.0f, 0.0f};
+
+static const float *vertex_normal(const trianglelist_shape *list, long index)
 {
-    size_t size = 16;
-    /* (a size_t may be 32 bits: the doubling must not wrap) */
-    if (max_vertices < 0 || (unsigned long)max_vertices > SIZE_MAX / 4 / sizeof *table->slots)
-        return -1;
-    while (size < (size_t)max_vertices * 2) /* load factor at most 1/2 */
-        size *= 2;
-    table->slots = rl_malloc_array(size, sizeof *table->slots);
-    if (!table->slots)
-        return -1;
-    memset(table->slots, 0xff, size * sizeof *table->slots);
-    table->mask = size - 1;
-    return 0;
+    return list->normals ? list->normals[index] : no_normal;
 }
 
-/* The index of p in list->vertices, appending it when new; -1 when out of
- * memory. Linear probing. */
-static long share_vertex(trianglelist_shape *list, vertex_table *table, int *vertex_capacity, vec3 p)
+static int same_vertex(const trianglelist_shape *list, long index, vec3 p, const float n[3])
 {
+    const float *m = vertex_normal(list, index);
+    return same_bits(list->vertices[index], p) && float_bits(m[0]) == float_bits(n[0]) &&
+           float_bits(m[1]) == float_bits(n[1]) && float_bits(m[2]) == float_bits(n[2]);
+}
+
+static uint64_t entry_make(uint64_t h, long index) { return (h & UINT64_C(0xffffffff00000000)) | (uint64_t)index; }
+static long entry_index(uint64_t entry) { return (long)(entry & UINT32_MAX); }
+
+/* Is the entry the vertex (p, n) of hash h? */
+static int entry_holds(const trianglelist_shape *list, uint64_t entry, uint64_t h, vec3 p, const float n[3])
+{
+    return entry != VERTEX_ENTRY_EMPTY && (entry >> 32) == (h >> 32) && same_vertex(list, entry_index(entry), p, n);
+}
+
+/* The slot holding the vertex (p, n) of hash h, or the empty slot where it
+ * belongs. */
+static size_t find_slot(const trianglelist_shape *list, uint64_t h, vec3 p, const float n[3])
+{
+    const vertex_table *table = &list->table;
     size_t slot;
-    p = canonical_vertex(p);
-    for (slot = (size_t)vertex_hash(p) & table->mask;; slot = (slot + 1) & table->mask) {
-        uint32_t index = table->slots[slot];
-        if (index == UINT32_MAX)
-            break;
-        if (same_bits(list->vertices[index], p))
-            return (long)index;
-    }
-    if (list->vertex_count == *vertex_capacity) {
-        vec3 *grown = rl_grow_array(list->vertices, vertex_capacity, (int)list->vertex_count + 1,
-                                    sizeof *list->vertices);
-        if (!grown)
-            return -1;
-        list->vertices = grown;
-    }
-    list->vertices[list->vertex_count] = p;
-    table->slots[slot] = (uint32_t)list->vertex_count;
-    return list->vertex_count++;
+    for (slot = (size_t)h & table->mask;; slot = (slot + 1) & table->mask)
+        if (table->slots[slot] == VERTEX_ENTRY_EMPTY || entry_holds(list, table->slots[slot], h, p, n))
+            return slot;
 }
 
-/* Fills vertices and triangles from the kept (non-degenerate) triangles. */
-static int share_vertices(trianglelist_shape *list, long kept, rl_error *err)
+/* A table of at least twice `vertices` slots holding every vertex so far;
+ * 0, or -1 when out of memory (the old table is kept). */
+static int resize_table(trianglelist_shape *list, long vertices)
 {
-    vertex_table table;
-    int vertex_capacity = 0, i, k;
-    vec3 *shrunk;
-    list->triangles = rl_malloc_array((size_t)kept, sizeof *list->triangles);
-    if (!list->triangles || vertex_table_init(&table, kept * 3) != 0) {
-        rl_error_set(err, list->base.loc, "out of memory preparing a trianglelist of %ld triangles", kept);
+    vertex_table old = list->table;
+    size_t size = 16;
+    long i;
+    /* (a size_t may be 32 bits: the doubling must not wrap) */
+    if (vertices < 0 || (unsigned long)vertices > SIZE_MAX / 4 / sizeof *old.slots)
+        return -1;
+    while (size < (size_t)vertices * 2)
+        size *= 2;
+    if (old.slots && size <= old.mask + 1)
+        return 0;
+    if (!old.recent) {
+        old.recent = rl_malloc_array(VERTEX_RECENT_SIZE, sizeof *old.recent);
+        if (!old.recent)
+            return -1;
+        memset(old.recent, 0xff, VERTEX_RECENT_SIZE * sizeof *old.recent);
+    }
+    list->table.recent = old.recent;
+    list->table.slots = rl_malloc_array(size, sizeof *list->table.slots);
+    if (!list->table.slots) {
+        list->table = old;
         return -1;
     }
-    for (i = 0; i < list->added_count; i++) {
-        const added_triangle *a = &list->added[i];
-        mesh_triangle *m = &list->triangles[list->triangle_count];
-        if (triangle_is_degenerate(a->corner[0], a->corner[1], a->corner[2]))
-            continue;
-        for (k = 0; k < 3; k++) {
-            long index = share_vertex(list, &table, &vertex_capacity, a->corner[k]);
-            if (index < 0) {
-                free(table.slots);
-                rl_error_set(err, list->base.loc, "out of memory preparing a trianglelist of %ld triangles", kept);
-                return -1;
-            }
-            m->vertex[k] = (uint32_t)index;
-        }
-        list->triangle_count++;
+    memset(list->table.slots, 0xff, size * sizeof *list->table.slots);
+    list->table.mask = size - 1;
+    for (i = 0; i < list->vertex_count; i++) {
+        const float *n = vertex_normal(list, i);
+        uint64_t h = vertex_hash(list->vertices[i], n);
+        list->table.slots[find_slot(list, h, list->vertices[i], n)] = entry_make(h, i);
     }
-    free(table.slots);
-    shrunk = rl_realloc_array(list->vertices, (size_t)list->vertex_count, sizeof *list->vertices);
-    if (shrunk)
-        list->vertices = shrunk;
+    free(old.slots);
     return 0;
+}
+
+/* Vertex storage (and normals, when the list has them) for `capacity`. */
+static int resize_vertices(trianglelist_shape *list, int capacity)
+{
+    vec3 *vertices = rl_realloc_array(list->vertices, (size_t)capacity, sizeof *list->vertices);
+    if (!vertices)
+        return -1;
+    list->vertices = vertices;
+    if (list->normals) {
+        float(*normals)[3] = rl_realloc_array(list->normals, (size_t)capacity, sizeof *list->normals);
+        if (!normals)
+            return -1; /* the vertices stay grown: the capacity is not raised */
+        list->normals = normals;
+    }
+    list->vertex_capacity = capacity;
+    return 0;
+}
+
+/* Room for `needed` vertices, doubling. */
+static int grow_vertices(trianglelist_shape *list, long needed)
+{
+    long capacity = list->vertex_capacity > 0 ? list->vertex_capacity : 8;
+    if (needed <= list->vertex_capacity)
+        return 0;
+    if (needed > TRIANGLELIST_MAX_VERTICES)
+        return -1;
+    while (capacity < needed)
+        capacity = capacity > TRIANGLELIST_MAX_VERTICES / 2 ? TRIANGLELIST_MAX_VERTICES : 2 * capacity;
+    return resize_vertices(list, (int)capacity);
+}
+
+/* The first normal a list is given: every vertex so far has none. */
+static int start_normals(trianglelist_shape *list)
+{
+    list->normals = rl_malloc_array((size_t)list->vertex_capacity, sizeof *list->normals);
+    if (!list->normals)
+        return -1;
+    memset(list->normals, 0, (size_t)list->vertex_count * sizeof *list->normals);
+    return 0;
+}
+
+static long append_vertex(trianglelist_shape *list, size_t slot, uint64_t h, vec3 p, const float n[3])
+{
+    long index = list->vertex_count;
+    if (grow_vertices(list, index + 1) != 0)
+        return -1;
+    if (!normal_is_none(n) && !list->normals && start_normals(list) != 0)
+        return -1;
+    list->vertices[index] = p;
+    if (list->normals)
+        memcpy(list->normals[index], n, sizeof list->normals[index]);
+    list->table.slots[slot] = entry_make(h, index);
+    list->vertex_count++;
+    return index;
 }
 
 /* ---- hierarchy --------------------------------------------------------- */
@@ -275,38 +368,147 @@ static int build_hierarchy(trianglelist_shape *list, rl_error *err)
     return status;
 }
 
-/* ---- the shape's methods ----------------------------------------------- */
 
-static long count_degenerate(const trianglelist_shape *list)
+/* ---- preparing: what intersection and shading need ---------------------- */
+
+/* Keeps the triangles with an area, in order; returns how many were not. */
+static long drop_degenerate(trianglelist_shape *list)
 {
-    long degenerate = 0;
-    int i;
-    for (i = 0; i < list->added_count; i++) {
-        const added_triangle *a = &list->added[i];
-        degenerate += triangle_is_degenerate(a->corner[0], a->corner[1], a->corner[2]);
+    long i, kept = 0, total = list->triangle_count;
+    for (i = 0; i < total; i++) {
+        if (triangle_is_degenerate(mesh_corner(list, i, 0), mesh_corner(list, i, 1), mesh_corner(list, i, 2)))
+            continue;
+        list->triangles[kept++] = list->triangles[i];
     }
-    return degenerate;
+    list->triangle_count = kept;
+    return total - kept;
 }
+
+/* Drops the vertices no kept triangle uses (those of degenerate triangles,
+ * a file's unused ones), keeping the order of the others. */
+static int drop_unused_vertices(trianglelist_shape *list)
+{
+    uint32_t *renumber;
+    long i, used = 0;
+    int k;
+    if (list->vertex_count == 0)
+        return 0;
+    renumber = rl_malloc_array((size_t)list->vertex_count, sizeof *renumber);
+    if (!renumber)
+        return -1;
+    memset(renumber, 0xff, (size_t)list->vertex_count * sizeof *renumber);
+    for (i = 0; i < list->triangle_count; i++)
+        for (k = 0; k < 3; k++)
+            renumber[list->triangles[i].vertex[k]] = 0;
+    for (i = 0; i < list->vertex_count; i++) {
+        if (renumber[i] == UINT32_MAX)
+            continue;
+        renumber[i] = (uint32_t)used;
+        list->vertices[used] = list->vertices[i];
+        if (list->normals)
+            memcpy(list->normals[used], list->normals[i], sizeof list->normals[used]);
+        used++;
+    }
+    if (used < list->vertex_count)
+        for (i = 0; i < list->triangle_count; i++)
+            for (k = 0; k < 3; k++)
+                list->triangles[i].vertex[k] = renumber[list->triangles[i].vertex[k]];
+    list->vertex_count = used;
+    free(renumber);
+    return 0;
+}
+
+/* The angle between two edges, accurate for small and large angles alike. */
+static double edge_angle(vec3 e1, vec3 e2) { return atan2(vec3_length(vec3_cross(e1, e2)), vec3_dot(e1, e2)); }
+
+/* Angle-weighted vertex normals (Thurmer and Wuthrich, "Computing Vertex
+ * Normals from Polygonal Facets", JGT 3(1), 1998): each triangle adds its
+ * unit normal times its angle at the vertex, so that how a surface is cut
+ * into triangles does not tilt the result. Only vertices without a normal
+ * of their own get one; a sum that cancels to zero stays "none" (the
+ * triangle's own normal is used there). */
+static int compute_vertex_normals(trianglelist_shape *list)
+{
+    vec3 *sum;
+    long i;
+    int k;
+    if (!list->normals && start_normals(list) != 0)
+        return -1;
+    sum = calloc((size_t)list->vertex_count > 0 ? (size_t)list->vertex_count : 1, sizeof *sum);
+    if (!sum)
+        return -1;
+    for (i = 0; i < list->triangle_count; i++) {
+        const uint32_t *v = list->triangles[i].vertex;
+        vec3 n = vec3_normalize(triangle_geometric_normal(list->vertices[v[0]], list->vertices[v[1]],
+                                                          list->vertices[v[2]]));
+        for (k = 0; k < 3; k++) {
+            vec3 p = list->vertices[v[k]];
+            double angle = edge_angle(vec3_sub(list->vertices[v[(k + 1) % 3]], p),
+                                      vec3_sub(list->vertices[v[(k + 2) % 3]], p));
+            sum[v[k]] = vec3_add_scaled(sum[v[k]], n, angle);
+        }
+    }
+    for (i = 0; i < list->vertex_count; i++)
+        if (normal_is_none(list->normals[i]))
+            unit_float_normal(&sum[i], list->normals[i]);
+    free(sum);
+    return 0;
+}
+
+/* Gives back what growing reserved beyond the counts. */
+static void shrink_to_fit(trianglelist_shape *list)
+{
+    vec3 *vertices = rl_realloc_array(list->vertices, (size_t)list->vertex_count, sizeof *list->vertices);
+    mesh_triangle *triangles = rl_realloc_array(list->triangles, (size_t)list->triangle_count,
+                                                sizeof *list->triangles);
+    if (vertices)
+        list->vertices = vertices;
+    if (triangles)
+        list->triangles = triangles;
+    if (list->normals) {
+        float(*normals)[3] = rl_realloc_array(list->normals, (size_t)list->vertex_count, sizeof *list->normals);
+        if (normals)
+            list->normals = normals;
+    }
+    list->vertex_capacity = (int)list->vertex_count;
+    list->triangle_capacity = (int)list->triangle_count;
+}
+
+/* Degenerate triangles out, unused vertices out, normals for a smooth list
+ * (none kept for a flat one), arrays trimmed. */
+static int finish_mesh(trianglelist_shape *list, rl_error *err)
+{
+    free(list->table.slots);
+    free(list->table.recent);
+    memset(&list->table, 0, sizeof list->table);
+    list->degenerate_count = drop_degenerate(list);
+    if (!list->smooth || list->triangle_count == 0) {
+        free(list->normals);
+        list->normals = NULL;
+    }
+    if (drop_unused_vertices(list) != 0 || (list->smooth && list->triangle_count > 0 &&
+                                            compute_vertex_normals(list) != 0)) {
+        rl_error_set(err, list->base.loc, "out of memory preparing a trianglelist of %ld triangles",
+                     list->triangle_count);
+        return -1;
+    }
+    shrink_to_fit(list);
+    return 0;
+}
+
+/* ---- the shape's methods ----------------------------------------------- */
 
 static int trianglelist_prepare(object *o, rl_diagnostics *diag, rl_error *err)
 {
     trianglelist_shape *list = as_list(o);
-    long kept;
     if (list->prepared)
         return list->triangle_count > 0 ? 0 : 1;
-    list->degenerate_count = count_degenerate(list);
-    kept = list->added_count - list->degenerate_count;
     list->prepared = 1;
-    if (kept > 0 && share_vertices(list, kept, err) != 0)
+    if (finish_mesh(list, err) != 0)
         return -1;
-    /* The corners as written are not needed any more: freeing them before
-     * the hierarchy is built lowers the peak by 72 bytes per triangle. */
-    free(list->added);
-    list->added = NULL;
-    list->added_count = list->added_capacity = 0;
-    if (kept > 0 && build_hierarchy(list, err) != 0)
+    if (list->triangle_count > 0 && build_hierarchy(list, err) != 0)
         return -1;
-    if (kept == 0)
+    if (list->triangle_count == 0)
         return 1; /* the world warns that the whole list is left out */
     if (list->degenerate_count > 0)
         rl_warn(diag, o->loc, "%ld degenerate triangle%s left out of the trianglelist", list->degenerate_count,
@@ -429,36 +631,65 @@ static vec3 trianglelist_surface_point(const object *o, const hit *h, const ray 
                                                         mesh_corner(list, h->part, 2), h->u, h->v));
 }
 
+/* A corner's normal facing the same side as the triangle's normal g (the
+ * file's normals and the winding need not agree); g where it has none. */
+static vec3 corner_normal(const trianglelist_shape *list, uint32_t vertex, vec3 g)
+{
+    const float *n = list->normals[vertex];
+    vec3 v = vec3_make(n[0], n[1], n[2]);
+    if (normal_is_none(n))
+        return g;
+    return vec3_dot(v, g) < 0.0 ? vec3_neg(v) : v;
+}
+
+/* `smooth`: the corners' normals weighted by the hit's barycentrics (Phong
+ * 1975). The result is on the triangle's side (it faces where the
+ * triangle's normal does), so the side a ray meets is the triangle's. */
+static vec3 interpolated_normal(const trianglelist_shape *list, const hit *h, vec3 g)
+{
+    const uint32_t *v = list->triangles[h->part].vertex;
+    vec3 n = vec3_scale(corner_normal(list, v[0], g), 1.0 - h->u - h->v);
+    n = vec3_add_scaled(n, corner_normal(list, v[1], g), h->u);
+    n = vec3_add_scaled(n, corner_normal(list, v[2], g), h->v);
+    return vec3_dot(n, g) > 0.0 ? n : g;
+}
+
 static vec3 trianglelist_normal(const object *o, const hit *h, vec3 point)
 {
     const trianglelist_shape *list = as_const_list(o);
+    vec3 g = triangle_geometric_normal(mesh_corner(list, h->part, 0), mesh_corner(list, h->part, 1),
+                                       mesh_corner(list, h->part, 2));
     (void)point;
-    /* Flat shading: 4.2.6 gives corners only, no vertex normals. */
-    return normal_to_world(o, triangle_geometric_normal(mesh_corner(list, h->part, 0), mesh_corner(list, h->part, 1),
-                                                        mesh_corner(list, h->part, 2)));
+    /* Flat shading unless `smooth`: 4.2.6 gives corners only. */
+    if (!list->normals)
+        return normal_to_world(o, g);
+    return normal_to_world(o, interpolated_normal(list, h, vec3_normalize(g)));
 }
 
-static bbox added_bounds(const trianglelist_shape *list)
+static bbox built_bounds(const trianglelist_shape *list)
 {
     bbox b = bbox_empty();
-    int i, k;
-    for (i = 0; i < list->added_count; i++)
+    long i;
+    int k;
+    for (i = 0; i < list->triangle_count; i++)
         for (k = 0; k < 3; k++)
-            b = bbox_add_point(b, list->added[i].corner[k]);
+            b = bbox_add_point(b, mesh_corner(list, i, k));
     return b;
 }
 
 static bbox trianglelist_bounds(const object *o)
 {
     const trianglelist_shape *list = as_const_list(o);
-    return bbox_transform(&o->xf, list->prepared ? list->local_bounds : added_bounds(list));
+    return bbox_transform(&o->xf, list->prepared ? list->local_bounds : built_bounds(list));
 }
 
 static void trianglelist_destroy(object *o)
 {
     trianglelist_shape *list = as_list(o);
-    free(list->added);
+    free(list->table.slots);
+    free(list->table.recent);
     free(list->vertices);
+    free(list->normals);
     free(list->triangles);
     free(list->nodes);
     free(list);
@@ -473,6 +704,8 @@ const shape_ops trianglelist_ops = {
     NULL, /* no children */
     trianglelist_prepare, trianglelist_destroy};
 
+/* ---- building ------------------------------------------------------------ */
+
 object *trianglelist_new(void)
 {
     trianglelist_shape *list = calloc(1, sizeof *list);
@@ -483,48 +716,182 @@ object *trianglelist_new(void)
     return &list->base;
 }
 
-int trianglelist_add(object *o, vec3 a, vec3 b, vec3 c)
+int trianglelist_reserve(object *o, long vertices, long triangles)
 {
     trianglelist_shape *list = as_list(o);
-    added_triangle *grown;
-    if (list->prepared || list->added_count >= TRIANGLELIST_MAX_TRIANGLES)
+    long vertex_total = list->vertex_count + vertices, triangle_total = list->triangle_count + triangles;
+    if (list->prepared || vertices < 0 || triangles < 0 || vertices > TRIANGLELIST_MAX_VERTICES ||
+        triangles > TRIANGLELIST_MAX_TRIANGLES || vertex_total > TRIANGLELIST_MAX_VERTICES ||
+        triangle_total > TRIANGLELIST_MAX_TRIANGLES)
         return -1;
-    grown = rl_grow_array(list->added, &list->added_capacity, list->added_count + 1, sizeof *list->added);
-    if (!grown)
+    if (vertex_total > list->vertex_capacity && resize_vertices(list, (int)vertex_total) != 0)
         return -1;
-    list->added = grown;
-    list->added[list->added_count].corner[0] = a;
-    list->added[list->added_count].corner[1] = b;
-    list->added[list->added_count].corner[2] = c;
-    list->added_count++;
+    if (triangle_total > list->triangle_capacity) {
+        mesh_triangle *grown = rl_realloc_array(list->triangles, (size_t)triangle_total, sizeof *list->triangles);
+        if (!grown)
+            return -1;
+        list->triangles = grown;
+        list->triangle_capacity = (int)triangle_total;
+    }
+    return resize_table(list, vertex_total);
+}
+
+/* Room in the table for `more` vertices beyond those stored. */
+static int table_room(trianglelist_shape *list, long more)
+{
+    if ((size_t)(list->vertex_count + more) * 2 <= list->table.mask + 1 && list->table.slots)
+        return 0;
+    return resize_table(list, list->vertex_count + more);
+}
+
+static uint64_t *recent_slot(trianglelist_shape *list, uint64_t h)
+{
+    return &list->table.recent[(h >> 20) & (VERTEX_RECENT_SIZE - 1)];
+}
+static uint64_t recent_entry(trianglelist_shape *list, uint64_t h) { return *recent_slot(list, h); }
+
+/* The vertex (p, n) of hash h, found or appended (the table has room). */
+static long share_vertex(trianglelist_shape *list, uint64_t h, vec3 p, const float n[3])
+{
+    uint64_t *recent = recent_slot(list, h);
+    size_t slot;
+    long index;
+    if (entry_holds(list, *recent, h, p, n))
+        return entry_index(*recent);
+    slot = find_slot(list, h, p, n);
+    if (list->table.slots[slot] != VERTEX_ENTRY_EMPTY)
+        index = entry_index(list->table.slots[slot]);
+    else if ((index = append_vertex(list, slot, h, p, n)) < 0)
+        return -1;
+    *recent = entry_make(h, index);
+    return index;
+}
+
+long trianglelist_vertex(object *o, vec3 position, const vec3 *normal)
+{
+    trianglelist_shape *list = as_list(o);
+    float n[3];
+    if (list->prepared || table_room(list, 1) != 0)
+        return -1;
+    position = canonical_vertex(position);
+    unit_float_normal(normal, n);
+    return share_vertex(list, vertex_hash(position, n), position, n);
+}
+
+/* A hint that the line holding p is wanted soon (GCC and clang); nothing
+ * elsewhere. */
+static void prefetch(const void *p)
+{
+#if defined(__GNUC__)
+    __builtin_prefetch(p);
+#else
+    (void)p;
+#endif
+}
+
+/* Triangles are shared in batches: all corners of a batch are hashed and
+ * their table slots fetched before any is looked up, so that the cache
+ * misses of a batch overlap instead of following one another. */
+#define CORNER_BATCH 32
+
+int trianglelist_add_triangles(object *o, const vec3 *corners, long count)
+{
+    trianglelist_shape *list = as_list(o);
+    long start;
+    if (list->prepared || count < 0 || count > TRIANGLELIST_MAX_TRIANGLES - list->triangle_count)
+        return -1;
+    for (start = 0; start < count; start += CORNER_BATCH) {
+        long m = count - start < CORNER_BATCH ? count - start : CORNER_BATCH, i;
+        vec3 p[3 * CORNER_BATCH];
+        uint64_t h[3 * CORNER_BATCH];
+        long index[3 * CORNER_BATCH];
+        if (table_room(list, 3 * m) != 0)
+            return -1;
+        for (i = 0; i < 3 * m; i++) {
+            p[i] = canonical_vertex(corners[3 * start + i]);
+            h[i] = vertex_hash(p[i], no_normal);
+            /* (a recent vertex of that tag will most likely be found there) */
+            if ((recent_entry(list, h[i]) >> 32) != (h[i] >> 32))
+                prefetch(&list->table.slots[(size_t)h[i] & list->table.mask]);
+        }
+        for (i = 0; i < 3 * m; i++)
+            if ((index[i] = share_vertex(list, h[i], p[i], no_normal)) < 0)
+                return -1;
+        for (i = 0; i < m; i++)
+            if (trianglelist_add_indexed(o, index[3 * i], index[3 * i + 1], index[3 * i + 2]) != 0)
+                return -1;
+    }
+    return 0;
+}
+
+vec3 trianglelist_vertex_position(const object *o, long index) { return as_const_list(o)->vertices[index]; }
+
+int trianglelist_add_indexed(object *o, long a, long b, long c)
+{
+    trianglelist_shape *list = as_list(o);
+    mesh_triangle *t;
+    if (list->prepared || list->triangle_count >= TRIANGLELIST_MAX_TRIANGLES || a < 0 || b < 0 || c < 0 ||
+        a >= list->vertex_count || b >= list->vertex_count || c >= list->vertex_count)
+        return -1;
+    if (list->triangle_count == list->triangle_capacity) {
+        int capacity = list->triangle_capacity;
+        mesh_triangle *grown = rl_grow_array(list->triangles, &capacity, (int)list->triangle_count + 1,
+                                             sizeof *list->triangles);
+        if (!grown)
+            return -1;
+        list->triangles = grown;
+        list->triangle_capacity = capacity;
+    }
+    t = &list->triangles[list->triangle_count++];
+    t->vertex[0] = (uint32_t)a;
+    t->vertex[1] = (uint32_t)b;
+    t->vertex[2] = (uint32_t)c;
     list->total_added++;
     return 0;
 }
 
-long trianglelist_count(const object *o) { return as_const_list(o)->total_added; }
-
-long trianglelist_kept_count(const object *o)
+int trianglelist_add(object *o, vec3 a, vec3 b, vec3 c)
 {
-    const trianglelist_shape *list = as_const_list(o);
-    return list->prepared ? list->triangle_count : list->added_count;
+    vec3 corners[3];
+    corners[0] = a;
+    corners[1] = b;
+    corners[2] = c;
+    return trianglelist_add_triangles(o, corners, 1);
 }
 
+void trianglelist_set_smooth(object *o, int smooth) { as_list(o)->smooth = smooth != 0; }
+int trianglelist_is_smooth(const object *o) { return as_const_list(o)->smooth; }
+
+/* ---- what it holds ------------------------------------------------------- */
+
+long trianglelist_count(const object *o) { return as_const_list(o)->total_added; }
+long trianglelist_kept_count(const object *o) { return as_const_list(o)->triangle_count; }
 long trianglelist_degenerate_count(const object *o) { return as_const_list(o)->degenerate_count; }
 long trianglelist_vertex_count(const object *o) { return as_const_list(o)->vertex_count; }
 long trianglelist_node_count(const object *o) { return as_const_list(o)->node_count; }
+int trianglelist_has_normals(const object *o) { return as_const_list(o)->normals != NULL; }
 
 void trianglelist_corners(const object *o, long i, vec3 corner[3])
 {
     const trianglelist_shape *list = as_const_list(o);
     int k;
     for (k = 0; k < 3; k++)
-        corner[k] = list->prepared ? mesh_corner(list, i, k) : list->added[i].corner[k];
+        corner[k] = mesh_corner(list, i, k);
+}
+
+vec3 trianglelist_corner_normal(const object *o, long i, int k)
+{
+    const trianglelist_shape *list = as_const_list(o);
+    const float *n = vertex_normal(list, list->triangles[i].vertex[k]);
+    return vec3_make(n[0], n[1], n[2]);
 }
 
 size_t trianglelist_memory(const object *o)
 {
     const trianglelist_shape *list = as_const_list(o);
-    return sizeof *list + (size_t)list->added_capacity * sizeof *list->added +
-           (size_t)list->vertex_count * sizeof *list->vertices +
-           (size_t)list->triangle_count * sizeof *list->triangles + (size_t)list->node_count * sizeof *list->nodes;
+    size_t table = list->table.slots ? (list->table.mask + 1 + VERTEX_RECENT_SIZE) * sizeof *list->table.slots : 0;
+    return sizeof *list + (size_t)list->vertex_capacity * sizeof *list->vertices +
+           (list->normals ? (size_t)list->vertex_capacity * sizeof *list->normals : 0) +
+           (size_t)list->triangle_capacity * sizeof *list->triangles + (size_t)list->node_count * sizeof *list->nodes +
+           table;
 }

@@ -10,6 +10,7 @@
  * 4.1 asks for the shape keywords before the general ones; one written late
  * is accepted with a warning (its meaning is the same wherever it stands,
  * since shape data is always in the object's own space). */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,6 +20,7 @@
 #include "geom/cylinder.h"
 #include "geom/disc.h"
 #include "geom/ellipsoid.h"
+#include "geom/mesh_reader.h"
 #include "geom/plane.h"
 #include "geom/sphere.h"
 #include "geom/triangle.h"
@@ -317,10 +319,40 @@ static object *triangle_create(parser *p, shape_params *s, const token *opener)
     return triangle_new(s->v[0], s->v[1], s->v[2]);
 }
 
+/* Trianglelist keywords: 4.2.6's corners, and the extensions (beyond
+ * RayLab 1.1) `stl FILE`, `obj FILE`, `ply FILE` (every triangle of a mesh
+ * file, found as image files are) and `smooth` (interpolated normals). */
+static const char *const trianglelist_words[] = {"corners", "stl", "obj", "ply", "smooth", NULL};
+static const mesh_format trianglelist_mesh_formats[] = {MESH_FORMAT_STL, MESH_FORMAT_OBJ, MESH_FORMAT_PLY};
+
+static void trianglelist_mesh_file(parser *p, shape_params *s, mesh_format format)
+{
+    srcloc loc = p->tok.loc;
+    char what[32];
+    const char *name, *path;
+    rl_error load_error;
+    long added;
+    snprintf(what, sizeof what, "the %s mesh", mesh_format_title(format));
+    name = parse_file_name(p, what);
+    path = scene_find_file(p->scene, name);
+    if (!path)
+        parse_out_of_memory(p);
+    if (mesh_read_file(s->list, path, format, loc, p->diag, &load_error, &added) != 0)
+        parse_error(p, load_error.loc, "%s", load_error.message);
+    s->list_count += added;
+}
+
 static void trianglelist_item(parser *p, shape_params *s, int which)
 {
     vec3 corner[3];
-    (void)which;
+    if (which == 4) {
+        trianglelist_set_smooth(s->list, 1);
+        return;
+    }
+    if (which > 0) {
+        trianglelist_mesh_file(p, s, trianglelist_mesh_formats[which - 1]);
+        return;
+    }
     read_corners(p, corner);
     if (trianglelist_add(s->list, corner[0], corner[1], corner[2]) != 0)
         parse_out_of_memory(p);
@@ -452,7 +484,7 @@ static const shape_syntax shape_table[] = {
     {"plane:", "Plane", 1, plane_words, plane_defaults, plane_item, plane_create},
     {"box:", "Box", 1, box_words, box_defaults, box_item, box_create},
     {"triangle:", "Triangle", 0, triangle_words, triangle_defaults, triangle_item, triangle_create},
-    {"trianglelist:", "Trianglelist", 0, triangle_words, NULL, trianglelist_item, trianglelist_create},
+    {"trianglelist:", "Trianglelist", 0, trianglelist_words, NULL, trianglelist_item, trianglelist_create},
     {"disc:", "Disc", 0, disc_words, disc_defaults, disc_item, disc_create},
     {"cylinder:", "Cylinder", 1, cylinder_words, cylinder_defaults, cylinder_item, cylinder_create},
     {"cone:", "Cone", 1, cone_words, cone_defaults, cone_item, cone_create},

@@ -162,8 +162,9 @@ const char *scene_keep_string(scene *s, const char *text)
 
 /* 4.4.11.1: file names are used as written (case-sensitive where the system
  * is). A relative name that is not found from the current directory is
- * tried beside the scene file, so scenes render from any directory. */
-static char *image_path_beside_scene(const char *scene_file, const char *path)
+ * tried beside the scene file, so scenes render from any directory. The
+ * mesh files of a Trianglelist follow the same rule. */
+static char *path_beside_scene(const char *scene_file, const char *path)
 {
     const char *slash = strrchr(scene_file, '/');
     size_t dir_length, path_length;
@@ -200,7 +201,7 @@ const raster *scene_load_image(scene *s, const char *path, image_format format, 
         if (s->images[i]->format == format && strcmp(s->images[i]->path, path) == 0)
             return &s->images[i]->raster;
     if (!file_exists(path)) {
-        beside = image_path_beside_scene(s->file, path);
+        beside = path_beside_scene(s->file, path);
         if (beside && file_exists(beside))
             chosen = beside;
     }
@@ -225,4 +226,19 @@ const raster *scene_load_image(scene *s, const char *path, image_format format, 
     entry->format = format;
     s->images[s->image_count++] = entry;
     return &entry->raster;
+}
+
+const char *scene_find_file(scene *s, const char *path)
+{
+    char *beside;
+    const char *kept = path;
+    if (file_exists(path))
+        return path;
+    beside = path_beside_scene(s->file, path);
+    if (!beside)
+        return path;
+    if (file_exists(beside))
+        kept = scene_keep_string(s, beside);
+    free(beside);
+    return kept;
 }
