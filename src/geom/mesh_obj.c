@@ -77,29 +77,39 @@ static int read_normal(mesh_reader *r, obj_state *s)
 }
 
 /* An index of a corner, text[0 .. length), into 0 .. count - 1. */
-static int resolve_index(mesh_reader *r, const char *text, int length, long count, const char *kind, long *out)
+typedef struct obj_index_kind {
+    const char *name, *plural;
+} obj_index_kind;
+
+static const obj_index_kind vertex_kind = {"vertex", "vertices"};
+static const obj_index_kind texture_kind = {"texture coordinate", "texture coordinates"};
+static const obj_index_kind normal_kind = {"normal", "normals"};
+
+static int resolve_index(mesh_reader *r, const char *text, int length, long count, const obj_index_kind *kind,
+                         long *out)
 {
     long value = 0;
     int i = 0, negative = 0;
     if (length > 0 && (text[0] == '-' || text[0] == '+'))
         negative = text[i++] == '-';
     if (i == length)
-        return mesh_error_at_token(r, "expected a %s index in the face corner '%s'", kind, r->token);
+        return mesh_error_at_token(r, "expected a %s index in the face corner '%s'", kind->name, r->token);
     for (; i < length; i++) {
         if (text[i] < '0' || text[i] > '9')
-            return mesh_error_at_token(r, "the %s index of the face corner '%s' is not a whole number", kind,
+            return mesh_error_at_token(r, "the %s index of the face corner '%s' is not a whole number", kind->name,
                                        r->token);
         if (value > (TRIANGLELIST_MAX_VERTICES - (text[i] - '0')) / 10)
-            return mesh_error_at_token(r, "the %s index of the face corner '%s' is too large", kind, r->token);
+            return mesh_error_at_token(r, "the %s index of the face corner '%s' is too large", kind->name,
+                                       r->token);
         value = value * 10 + (text[i] - '0');
     }
     if (value == 0)
-        return mesh_error_at_token(r, "the %s index of the face corner '%s' is 0: OBJ indices count from 1", kind,
-                                   r->token);
+        return mesh_error_at_token(r, "the %s index of the face corner '%s' is 0: OBJ indices count from 1",
+                                   kind->name, r->token);
     if (value > count)
-        return mesh_error_at_token(r, "the %s index %s%ld of the face corner '%s' is out of range: %ld %s%s so far",
-                                   kind, negative ? "-" : "", value, r->token, count, kind,
-                                   count == 1 ? "" : "s");
+        return mesh_error_at_token(r, "the %s index %s%ld of the face corner '%s' is out of range: %ld %s so far",
+                                   kind->name, negative ? "-" : "", value, r->token, count,
+                                   count == 1 ? kind->name : kind->plural);
     *out = negative ? count - value : value - 1;
     return 0;
 }
@@ -112,19 +122,19 @@ static int read_corner(mesh_reader *r, obj_state *s, long *vertex)
     long v, ignored, n;
     if (slash2 && strchr(slash2 + 1, '/'))
         return mesh_error_at_token(r, "the face corner '%s' has more than three parts (v/vt/vn)", t);
-    if (resolve_index(r, t, v_length, s->position_count, "vertex", &v) != 0)
+    if (resolve_index(r, t, v_length, s->position_count, &vertex_kind, &v) != 0)
         return -1;
     if (slash1) {
         int vt_length = (int)((slash2 ? slash2 : t + r->token_length) - (slash1 + 1));
         if ((vt_length > 0 || !slash2) &&
-            resolve_index(r, slash1 + 1, vt_length, s->texture_count, "texture coordinate", &ignored) != 0)
+            resolve_index(r, slash1 + 1, vt_length, s->texture_count, &texture_kind, &ignored) != 0)
             return -1;
     }
     if (!slash2) {
         *vertex = s->positions[v];
         return 0;
     }
-    if (resolve_index(r, slash2 + 1, (int)(t + r->token_length - (slash2 + 1)), s->normal_count, "normal", &n) != 0)
+    if (resolve_index(r, slash2 + 1, (int)(t + r->token_length - (slash2 + 1)), s->normal_count, &normal_kind, &n) != 0)
         return -1;
     *vertex = mesh_vertex(r, trianglelist_vertex_position(r->list, s->positions[v]), &s->normals[n]);
     return *vertex < 0 ? -1 : 0;

@@ -426,7 +426,8 @@ static int skip_values(mesh_reader *r, const ply_file *f, ply_type type, unsigne
 }
 
 /* A list's count: a whole number the rest of the file can hold. */
-static int read_count(mesh_reader *r, const ply_file *f, const ply_place *place, unsigned long long *count)
+static int read_count(mesh_reader *r, const ply_file *f, const ply_place *place, unsigned long long *count,
+                      unsigned long long *at_out)
 {
     double value;
     unsigned long long at, least;
@@ -436,6 +437,8 @@ static int read_count(mesh_reader *r, const ply_file *f, const ply_place *place,
     if (value < 0.0 || value * (double)least > (double)mesh_remaining(r) + 1.0)
         return error_at_value(r, f, at, place, "the list count of %s is %s", value < 0.0 ? "negative" : "larger than the rest of the file can hold");
     *count = (unsigned long long)value;
+    if (at_out)
+        *at_out = at;
     return 0;
 }
 
@@ -443,7 +446,7 @@ static int read_count(mesh_reader *r, const ply_file *f, const ply_place *place,
 static int skip_property(mesh_reader *r, const ply_file *f, const ply_place *place)
 {
     unsigned long long count = 1;
-    if (place->property->count_type != PLY_NONE && read_count(r, f, place, &count) != 0)
+    if (place->property->count_type != PLY_NONE && read_count(r, f, place, &count, NULL) != 0)
         return -1;
     return skip_values(r, f, place->property->type, count, place);
 }
@@ -491,12 +494,12 @@ static int read_indices(mesh_reader *r, ply_file *f, const ply_place *place)
     unsigned long long count, j, at;
     mesh_fan fan;
     mesh_fan_start(&fan);
-    if (read_count(r, f, place, &count) != 0)
+    if (read_count(r, f, place, &count, &at) != 0)
         return -1;
     if (count < 3) {
-        char detail[64];
-        snprintf(detail, sizeof detail, "%llu: a face needs at least 3", count);
-        return error_at_value(r, f, mesh_offset(r), place, "%s lists %s vertices", detail);
+        char detail[48];
+        snprintf(detail, sizeof detail, "%llu vert%s", count, count == 1 ? "ex" : "ices");
+        return error_at_value(r, f, at, place, "%s lists %s: a face needs at least 3", detail);
     }
     for (j = 0; j < count; j++) {
         double v;

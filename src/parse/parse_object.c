@@ -337,8 +337,15 @@ static void trianglelist_mesh_file(parser *p, shape_params *s, mesh_format forma
     path = scene_find_file(p->scene, name);
     if (!path)
         parse_out_of_memory(p);
-    if (mesh_read_file(s->list, path, format, loc, p->diag, &load_error, &added) != 0)
-        parse_error(p, load_error.loc, "%s", load_error.message);
+    if (mesh_read_file(s->list, path, format, loc, p->diag, &load_error, &added) != 0) {
+        char where[1024];
+        if (load_error.loc.file == loc.file)
+            parse_error(p, loc, "%s", load_error.message); /* the file cannot be opened */
+        /* A place in the mesh file: named in the message, since the scene
+         * (which owns the path) is freed with the parse. */
+        srcloc_format(load_error.loc, where, sizeof where);
+        parse_error(p, loc, "%s: %s", where, load_error.message);
+    }
     s->list_count += added;
 }
 
