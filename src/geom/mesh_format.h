@@ -126,8 +126,9 @@ static inline double mesh_double_from_bits(uint64_t bits)
  * (the end of the line, or of the file), -1 on an error (a control
  * character, a word longer than MESH_TOKEN_MAX). */
 int mesh_token(mesh_reader *r, int within_line);
-/* Consumes the rest of the line and its line break. */
-void mesh_skip_line(mesh_reader *r);
+/* Consumes the rest of the line and its line break; 0, or -1 with an error
+ * at a byte that is not text. */
+int mesh_skip_line(mesh_reader *r);
 /* Does the word equal the lower-case keyword, ignoring case? */
 int mesh_token_is(const mesh_reader *r, const char *keyword);
 /* The word as a number, in the scene language's syntax and conversion

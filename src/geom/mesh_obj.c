@@ -47,7 +47,8 @@ static int read_position(mesh_reader *r, obj_state *s)
     for (k = 0; k < 3; k++)
         if (mesh_next_number(r, &v[k], what[k]) != 0)
             return -1;
-    mesh_skip_line(r); /* w, or the colours some tools add */
+    if (mesh_skip_line(r) != 0) /* w, or the colours some tools add */
+        return -1;
     grown = rl_grow_array(s->positions, &s->position_capacity, s->position_count + 1, sizeof *s->positions);
     if (!grown)
         return mesh_error_in_file(r, "out of memory after %d vertices", s->position_count);
@@ -67,7 +68,8 @@ static int read_normal(mesh_reader *r, obj_state *s)
     for (k = 0; k < 3; k++)
         if (mesh_next_number(r, &v[k], what[k]) != 0)
             return -1;
-    mesh_skip_line(r);
+    if (mesh_skip_line(r) != 0)
+        return -1;
     grown = rl_grow_array(s->normals, &s->normal_capacity, s->normal_count + 1, sizeof *s->normals);
     if (!grown)
         return mesh_error_in_file(r, "out of memory after %d normals", s->normal_count);
@@ -206,8 +208,7 @@ static int read_statement(mesh_reader *r, obj_state *s)
     if (strcmp(r->token, "vt") == 0)
         s->texture_count++;
     note_ignored(r, s);
-    mesh_skip_line(r);
-    return 0;
+    return mesh_skip_line(r);
 }
 
 static int read_obj(mesh_reader *r)

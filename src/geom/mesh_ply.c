@@ -133,8 +133,7 @@ static int read_format(mesh_reader *r, ply_file *f)
     if (strcmp(r->token, "1.0") != 0 && strcmp(r->token, "1") != 0)
         return mesh_error_at_token(r, "PLY version '%s' is not supported: RayLab reads version 1.0", r->token);
     f->has_format = 1;
-    mesh_skip_line(r);
-    return 0;
+    return mesh_skip_line(r);
 }
 
 static int read_element(mesh_reader *r, ply_file *f)
@@ -163,8 +162,7 @@ static int read_element(mesh_reader *r, ply_file *f)
         f->vertex_element = f->element_count - 1;
     else if (strcmp(e->name, "face") == 0 && f->face_element < 0)
         f->face_element = f->element_count - 1;
-    mesh_skip_line(r);
-    return 0;
+    return mesh_skip_line(r);
 }
 
 static ply_role role_of(const ply_file *f, const ply_property *p)
@@ -218,8 +216,7 @@ static int read_property(mesh_reader *r, ply_file *f)
         return mesh_error_in_file(r, "out of memory reading the PLY header");
     e->properties = grown;
     e->properties[e->property_count++] = p;
-    mesh_skip_line(r);
-    return 0;
+    return mesh_skip_line(r);
 }
 
 static int has_role(const ply_element *e, ply_role role)
@@ -297,7 +294,8 @@ static int read_header(mesh_reader *r, ply_file *f)
         return -1;
     if (status == 0 || strcmp(r->token, "ply") != 0)
         return mesh_error_at_line(r, 1, 1, "not a PLY file (it does not start with 'ply')");
-    mesh_skip_line(r);
+    if (mesh_skip_line(r) != 0)
+        return -1;
     for (;;) {
         if ((status = mesh_token(r, 0)) < 0)
             return -1;
@@ -306,8 +304,7 @@ static int read_header(mesh_reader *r, ply_file *f)
         if (strcmp(r->token, "end_header") == 0)
             break;
         if (strcmp(r->token, "comment") == 0 || strcmp(r->token, "obj_info") == 0) {
-            mesh_skip_line(r);
-            status = 0;
+            status = mesh_skip_line(r);
         } else if (strcmp(r->token, "format") == 0) {
             status = read_format(r, f);
         } else if (strcmp(r->token, "element") == 0) {
@@ -322,7 +319,8 @@ static int read_header(mesh_reader *r, ply_file *f)
             return -1;
     }
     /* The data starts after end_header's line break. */
-    mesh_skip_line(r);
+    if (mesh_skip_line(r) != 0)
+        return -1;
     return check_header(r, f);
 }
 
@@ -374,6 +372,16 @@ static int error_at_value(mesh_reader *r, const ply_file *f, unsigned long long 
     return mesh_error_at_offset(r, at, format, what, detail);
 }
 
+/* "expected a number for property 'x' of vertex 2 but found 'zero': not
+ * a number" (text) */
+static int error_not_a_number(mesh_reader *r, const ply_file *f, unsigned long long at, const ply_place *place,
+                              const char *why)
+{
+    char found[MESH_TOKEN_MAX + 64];
+    snprintf(found, sizeof found, "'%s': %s", r->token, why);
+    return error_at_value(r, f, at, place, "expected a number for %s but found %s", found);
+}
+
 /* The next value of the given type. *at receives its offset (binary). */
 static int read_value(mesh_reader *r, const ply_file *f, ply_type type, const ply_place *place, double *value,
                       unsigned long long *at)
@@ -397,9 +405,9 @@ static int read_value(mesh_reader *r, const ply_file *f, ply_type type, const pl
     if (status == 0)
         return error_at_value(r, f, *at, place, "the file ends before %s%s (is it truncated?)", "");
     if (mesh_token_value(r, value, &why) != 0)
-        return error_at_value(r, f, *at, place, "%s is not a number: %s", why);
+        return error_not_a_number(r, f, *at, place, why);
     if (ply_types[type].integral && *value != floor(*value))
-        return error_at_value(r, f, *at, place, "%s must be a whole number%s", "");
+        return error_not_a_number(r, f, *at, place, "not a whole number");
     return 0;
 }
 

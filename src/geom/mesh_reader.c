@@ -132,11 +132,25 @@ static int is_blank(int c) { return c == ' ' || c == '\t' || c == '\r' || c == '
  * the usual sign of a binary file read as text). */
 static int is_control(int c) { return (c < 32 && !is_blank(c) && c != '\n') || c == 127; }
 
-void mesh_skip_line(mesh_reader *r)
+/* Consumes the bytes up to the end of the line (not its line break); 0, or
+ * -1 with an error at a byte that is not text. */
+static int skip_to_line_end(mesh_reader *r)
 {
     int c;
-    while ((c = text_byte(r)) >= 0 && c != '\n')
-        continue;
+    while ((c = mesh_peek(r)) >= 0 && c != '\n') {
+        if (is_control(c))
+            return mesh_error_at_line(r, r->line, r->column, "byte 0x%02x is not text (is this a binary file?)", c);
+        text_byte(r);
+    }
+    return 0;
+}
+
+int mesh_skip_line(mesh_reader *r)
+{
+    if (skip_to_line_end(r) != 0)
+        return -1;
+    text_byte(r); /* the line break, if any */
+    return 0;
 }
 
 /* A backslash followed by the end of the line (OBJ's continuation). */
@@ -151,8 +165,9 @@ static int at_continuation(mesh_reader *r)
     return (left >= 2 && r->next[1] == '\n') || (left >= 3 && r->next[1] == '\r' && r->next[2] == '\n');
 }
 
-/* Skips blanks (and line breaks unless within_line); returns the next byte
- * or -1 at the end (or at the end of the line, within_line). */
+/* Skips blanks (and line breaks unless within_line); returns the next byte,
+ * -1 at the end (or at the end of the line, within_line), or -2 after an
+ * error. */
 static int skip_blanks(mesh_reader *r, int within_line)
 {
     for (;;) {
@@ -160,16 +175,16 @@ static int skip_blanks(mesh_reader *r, int within_line)
         if (c < 0 || (c == '\n' && within_line))
             return -1;
         if (r->continuation && at_continuation(r)) {
-            mesh_skip_line(r);
+            text_byte(r); /* the backslash; then the line break */
+            if (mesh_skip_line(r) != 0)
+                return -2;
             continue;
         }
         if (c == r->comment && c != 0) {
-            if (within_line) {
-                while ((c = mesh_peek(r)) >= 0 && c != '\n')
-                    text_byte(r);
+            if (skip_to_line_end(r) != 0)
+                return -2;
+            if (within_line)
                 return -1;
-            }
-            mesh_skip_line(r);
             continue;
         }
         if (!is_blank(c) && c != '\n')
@@ -185,6 +200,8 @@ int mesh_token(mesh_reader *r, int within_line)
     r->token[0] = '\0';
     r->token_line = r->line;
     r->token_column = r->column;
+    if (c == -2)
+        return -1;
     if (c < 0)
         return 0;
     while ((c = mesh_peek(r)) >= 0 && !is_blank(c) && c != '\n') {

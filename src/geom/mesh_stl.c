@@ -151,7 +151,8 @@ static int read_ascii(mesh_reader *r)
     while ((status = mesh_token(r, 0)) > 0) {
         if (!mesh_token_is(r, "solid"))
             return mesh_error_at_token(r, "expected 'solid' but found '%s'", r->token);
-        mesh_skip_line(r); /* the name */
+        if (mesh_skip_line(r) != 0) /* the name */
+            return -1;
         for (;;) {
             if ((status = mesh_token(r, 0)) < 0)
                 return -1;
@@ -164,7 +165,8 @@ static int read_ascii(mesh_reader *r)
             if (read_facet(r) != 0)
                 return -1;
         }
-        mesh_skip_line(r);
+        if (mesh_skip_line(r) != 0)
+            return -1;
     }
     return status;
 }
@@ -206,10 +208,12 @@ static int read_stl(mesh_reader *r)
         size_t window = (size_t)(r->end - r->next) < 512 ? (size_t)(r->end - r->next) : 512;
         if (expected == size || !starts_with_solid(p, head) || looks_binary(p, window)) {
             if (expected > size)
-                return mesh_error_at_offset(r, 80, "the file is truncated: its header promises %lu triangles "
+                return mesh_error_at_offset(r, 80, "the file is truncated: %sits header promises %lu triangles "
                                                    "(%llu bytes), the file has %llu bytes (room for %llu)",
-                                            count, expected, size,
-                                            (size - STL_HEADER_SIZE) / STL_TRIANGLE_SIZE);
+                                            starts_with_solid(p, head) ? "it starts with 'solid' as ASCII STL does, "
+                                                                         "but holds binary data, and as binary STL "
+                                                                       : "",
+                                            count, expected, size, (size - STL_HEADER_SIZE) / STL_TRIANGLE_SIZE);
             if (expected < size)
                 mesh_warn(r, srcloc_file(r->name), "%llu bytes after the last of the %lu triangles are ignored",
                           size - expected, count);

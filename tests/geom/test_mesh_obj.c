@@ -135,6 +135,9 @@ static const struct {
     {"v 0 0 0\nvn 1 0\n", 0, 2, 7, "expected a number for a normal's z but the line ends"},
     {"v 0 0 0\nv 1\x00 0 0\n", 17, 2, 4, "byte 0x00 is not text (is this a binary file?)"},
     {"# only a comment\n", 0, 0, 0, "the OBJ file holds no triangles"},
+    {"# a comment \x01\n", 0, 1, 13, "byte 0x01 is not text (is this a binary file?)"},
+    {"mtllib a\x02" "b\n", 0, 1, 9, "byte 0x02 is not text (is this a binary file?)"},
+    {"v 0 0 0 \x7f\n", 0, 1, 9, "byte 0x7f is not text (is this a binary file?)"},
     {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n", 0, 4, 7,
      "the vertex index of the face corner '99999999999999999999' is too large"},
 };

@@ -333,10 +333,10 @@ static const struct {
      "a vertex index of property 'vertex_indices' of face 1 is 3, but the file has 3 vertices (indices count from 0)"},
     {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face "
      "1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1.5\n",
-     13, 7, "property 'vertex_indices' of face 1 must be a whole number"},
+     13, 7, "expected a number for property 'vertex_indices' of face 1 but found '1.5': not a whole number"},
     {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face "
      "1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 nan 0\n3 0 1 2\n",
-     12, 3, "property 'y' of vertex 3 is not a number: not a number"},
+     12, 3, "expected a number for property 'y' of vertex 3 but found 'nan': not a number"},
     {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face "
      "1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1      \n",
      14, 1, "the file ends before property 'vertex_indices' of face 1 (is it truncated?)"},

@@ -78,8 +78,9 @@ START_TEST(test_truncated_binary_starting_with_solid)
     mesh_result r;
     mesh_read_bytes(MESH_FORMAT_STL, file, size, &r);
     ck_assert_mesh_error(&r, "mesh.stl", 0, 0,
-                         "at byte 80: the file is truncated: its header promises 3 triangles (234 bytes), the file "
-                         "has 184 bytes (room for 2)");
+                         "at byte 80: the file is truncated: it starts with 'solid' as ASCII STL does, but holds "
+                         "binary data, and as binary STL its header promises 3 triangles (234 bytes), the file has 184 "
+                         "bytes (room for 2)");
     mesh_result_free(&r);
     free(file);
 }
