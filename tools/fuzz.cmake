@@ -1,6 +1,7 @@
 # libFuzzer harnesses, only with -DRAYLAB_FUZZ=ON and clang:
 #   CC=clang cmake -S . -B build-fuzz -DRAYLAB_FUZZ=ON && cmake --build build-fuzz --target rl-fuzz-image
 #   build-fuzz/tools/rl-fuzz-image -max_total_time=120 -max_len=4096 CORPUS_DIR
+# (rl-fuzz-scene and rl-fuzz-mesh likewise.)
 # The image sources (published by src/image/CMakeLists.txt) are compiled a
 # second time into raylab_image_fuzz with the fuzzer's instrumentation, so
 # the coverage it steers by reaches inside the readers.
@@ -28,13 +29,21 @@ if(raylab_image_have_png)
   target_link_libraries(raylab_image_fuzz PUBLIC PNG::PNG)
 endif()
 
-add_executable(rl-fuzz-image ${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz_image.c)
-target_compile_options(rl-fuzz-image PRIVATE -Wall -Wextra -pedantic -fsanitize=fuzzer,address,undefined
-                                             -fno-sanitize-recover=all -g)
-target_compile_definitions(rl-fuzz-image PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_options(rl-fuzz-image PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(rl-fuzz-image PRIVATE raylab_image_fuzz)
-set_target_properties(rl-fuzz-image PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
+# raylab_fuzz_harness(NAME SOURCE LIBRARY): build/tools/NAME, a libFuzzer
+# program over the instrumented LIBRARY.
+set(raylab_fuzz_dir ${CMAKE_CURRENT_LIST_DIR}/fuzz)
+function(raylab_fuzz_harness name source library)
+  add_executable(${name} ${raylab_fuzz_dir}/${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -pedantic -fsanitize=fuzzer,address,undefined
+                                         -fno-sanitize-recover=all -g)
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE ${library})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
+endfunction()
+
+raylab_fuzz_harness(rl-fuzz-image fuzz_image.c raylab_image_fuzz)
 
 # The scene harness needs the whole library (parser, scene, geometry,
 # shading, renderer) instrumented the same way.
@@ -50,11 +59,6 @@ if(raylab_image_have_png)
 endif()
 target_link_libraries(raylab_core_fuzz PUBLIC raylab_display m)
 
-add_executable(rl-fuzz-scene ${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz_scene.c)
-target_include_directories(rl-fuzz-scene PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_options(rl-fuzz-scene PRIVATE -Wall -Wextra -pedantic -fsanitize=fuzzer,address,undefined
-                                             -fno-sanitize-recover=all -g)
-target_compile_definitions(rl-fuzz-scene PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_options(rl-fuzz-scene PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(rl-fuzz-scene PRIVATE raylab_core_fuzz)
-set_target_properties(rl-fuzz-scene PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
+raylab_fuzz_harness(rl-fuzz-scene fuzz_scene.c raylab_core_fuzz)
+# The mesh readers, through the same instrumented library.
+raylab_fuzz_harness(rl-fuzz-mesh fuzz_mesh.c raylab_core_fuzz)

@@ -418,36 +418,42 @@ static int drop_unused_vertices(trianglelist_shape *list)
     return 0;
 }
 
-/* The angle between two edges, accurate for small and large angles alike. */
-static double edge_angle(vec3 e1, vec3 e2) { return atan2(vec3_length(vec3_cross(e1, e2)), vec3_dot(e1, e2)); }
-
 /* Angle-weighted vertex normals (Thurmer and Wuthrich, "Computing Vertex
  * Normals from Polygonal Facets", JGT 3(1), 1998): each triangle adds its
  * unit normal times its angle at the vertex, so that how a surface is cut
- * into triangles does not tilt the result. Only vertices without a normal
+ * into triangles does not tilt the result. The angle at a corner is
+ * atan2(|e1 x e2|, e1 . e2) of its two edges, accurate for small and large
+ * angles alike; |e1 x e2| is the same at every corner (twice the area), and
+ * the third angle is pi less the other two. Only vertices without a normal
  * of their own get one; a sum that cancels to zero stays "none" (the
  * triangle's own normal is used there). */
+static void add_triangle_angles(vec3 *sum, const vec3 *vertices, const uint32_t v[3])
+{
+    vec3 a = vertices[v[0]], b = vertices[v[1]], c = vertices[v[2]];
+    vec3 n = triangle_geometric_normal(a, b, c);
+    double twice_area = vec3_length(n), angle_a, angle_b, angle_c;
+    if (!(twice_area > 0.0 && twice_area <= DBL_MAX))
+        return; /* too small or too large for doubles: adds nothing */
+    angle_a = atan2(twice_area, vec3_dot(vec3_sub(b, a), vec3_sub(c, a)));
+    angle_b = atan2(twice_area, vec3_dot(vec3_sub(c, b), vec3_sub(a, b)));
+    angle_c = RL_PI - angle_a - angle_b;
+    n = vec3_scale(n, 1.0 / twice_area);
+    sum[v[0]] = vec3_add_scaled(sum[v[0]], n, angle_a);
+    sum[v[1]] = vec3_add_scaled(sum[v[1]], n, angle_b);
+    sum[v[2]] = vec3_add_scaled(sum[v[2]], n, angle_c > 0.0 ? angle_c : 0.0);
+}
+
 static int compute_vertex_normals(trianglelist_shape *list)
 {
     vec3 *sum;
     long i;
-    int k;
     if (!list->normals && start_normals(list) != 0)
         return -1;
     sum = calloc((size_t)list->vertex_count > 0 ? (size_t)list->vertex_count : 1, sizeof *sum);
     if (!sum)
         return -1;
-    for (i = 0; i < list->triangle_count; i++) {
-        const uint32_t *v = list->triangles[i].vertex;
-        vec3 n = vec3_normalize(triangle_geometric_normal(list->vertices[v[0]], list->vertices[v[1]],
-                                                          list->vertices[v[2]]));
-        for (k = 0; k < 3; k++) {
-            vec3 p = list->vertices[v[k]];
-            double angle = edge_angle(vec3_sub(list->vertices[v[(k + 1) % 3]], p),
-                                      vec3_sub(list->vertices[v[(k + 2) % 3]], p));
-            sum[v[k]] = vec3_add_scaled(sum[v[k]], n, angle);
-        }
-    }
+    for (i = 0; i < list->triangle_count; i++)
+        add_triangle_angles(sum, list->vertices, list->triangles[i].vertex);
     for (i = 0; i < list->vertex_count; i++)
         if (normal_is_none(list->normals[i]))
             unit_float_normal(&sum[i], list->normals[i]);

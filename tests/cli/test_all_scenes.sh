@@ -5,6 +5,8 @@
 count=0
 for f in $(find "$scenes" -name '*.rl' | sort); do
   count=$((count + 1))
+  # scenes/models/ loads meshes the build makes with OpenSCAD (tools/models.cmake)
+  case "$f" in */scenes/models/*) [ -f "${f%.rl}.stl" ] || { echo "skipped $f: no mesh (no openscad)"; continue; } ;; esac
   expect_status 0 "$RAYLAB" -i"$f" -fnone -w16 -h12 -d0 --quiet
   case "$f" in
   */scenes/doc/*)
