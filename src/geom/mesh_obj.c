@@ -168,9 +168,9 @@ static void note_ignored(mesh_reader *r, obj_state *s)
         if (strcmp(s->ignored[i].keyword, r->token) == 0)
             break;
     if (i == s->ignored_kinds) {
-        if (i == OBJ_IGNORED_KINDS)
+        if (i == OBJ_IGNORED_KINDS || r->token_length >= (int)sizeof s->ignored[i].keyword)
             return; /* counted in the total, not named */
-        snprintf(s->ignored[i].keyword, sizeof s->ignored[i].keyword, "%s", r->token);
+        memcpy(s->ignored[i].keyword, r->token, (size_t)r->token_length + 1);
         s->ignored_kinds++;
     }
     s->ignored[i].count++;

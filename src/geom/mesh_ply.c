@@ -82,9 +82,15 @@ typedef struct ply_file {
 
 /* ---- the header ---- */
 
+/* A name as the header gives it; a longer one is cut (and then matches no
+ * name RayLab looks for). */
 static void copy_name(char *to, const char *from)
 {
-    snprintf(to, PLY_NAME_MAX, "%s", from);
+    size_t n = strlen(from);
+    if (n >= PLY_NAME_MAX)
+        n = PLY_NAME_MAX - 1;
+    memcpy(to, from, n);
+    to[n] = '\0';
 }
 
 static int header_word(mesh_reader *r, const char *what)
@@ -361,12 +367,18 @@ static double decode(const unsigned char *p, ply_type type, ply_encoding encodin
     }
 }
 
+/* "property 'x' of vertex 5" (instances count from 1 in messages) */
+static void describe(const ply_place *place, char *what, size_t size)
+{
+    snprintf(what, size, "property '%s' of %s %llu", place->property->name, place->element->name,
+             place->instance + 1);
+}
+
 static int error_at_value(mesh_reader *r, const ply_file *f, unsigned long long at, const ply_place *place,
                           const char *format, const char *detail)
 {
     char what[128];
-    snprintf(what, sizeof what, "property '%s' of %s %llu", place->property->name, place->element->name,
-             place->instance + 1);
+    describe(place, what, sizeof what);
     if (f->encoding == PLY_ASCII)
         return mesh_error_at_token(r, format, what, detail);
     return mesh_error_at_offset(r, at, format, what, detail);
@@ -393,8 +405,7 @@ static int read_value(mesh_reader *r, const ply_file *f, ply_type type, const pl
         const unsigned char *p = mesh_bytes(r, (size_t)ply_types[type].size);
         char what[128];
         if (!p) {
-            snprintf(what, sizeof what, "property '%s' of %s %llu", place->property->name, place->element->name,
-                     place->instance + 1);
+            describe(place, what, sizeof what);
             return mesh_error_truncated(r, *at, what);
         }
         *value = decode(p, type, f->encoding);
@@ -442,8 +453,11 @@ static int read_count(mesh_reader *r, const ply_file *f, const ply_place *place,
     if (read_value(r, f, place->property->count_type, place, &value, &at) != 0)
         return -1;
     least = f->encoding == PLY_ASCII ? 1u : (unsigned long long)ply_types[place->property->type].size;
-    if (value < 0.0 || value * (double)least > (double)mesh_remaining(r) + 1.0)
-        return error_at_value(r, f, at, place, "the list count of %s is %s", value < 0.0 ? "negative" : "larger than the rest of the file can hold");
+    if (value < 0.0)
+        return error_at_value(r, f, at, place, "the list count of %s is %s", "negative");
+    if (value * (double)least > (double)mesh_remaining(r) + 1.0)
+        return error_at_value(r, f, at, place, "the list count of %s is %s",
+                              "larger than the rest of the file can hold");
     *count = (unsigned long long)value;
     if (at_out)
         *at_out = at;
@@ -515,7 +529,7 @@ static int read_indices(mesh_reader *r, ply_file *f, const ply_place *place)
         if (read_value(r, f, place->property->type, place, &v, &at) != 0)
             return -1;
         if (!(v >= 0.0 && v < (double)f->vertex_count && v == floor(v))) {
-            char detail[96];
+            char detail[160];
             snprintf(detail, sizeof detail, "%.17g, but the file has %llu vertices (indices count from 0)", v,
                      f->vertex_count);
             return error_at_value(r, f, at, place, "a vertex index of %s is %s", detail);
