@@ -121,7 +121,7 @@ static int read_corner(mesh_reader *r, obj_state *s, long *vertex)
 {
     const char *t = r->token, *slash1 = strchr(t, '/'), *slash2 = slash1 ? strchr(slash1 + 1, '/') : NULL;
     int v_length = slash1 ? (int)(slash1 - t) : r->token_length;
-    long v, ignored, n;
+    long v = 0, ignored = 0, n = 0;
     if (slash2 && strchr(slash2 + 1, '/'))
         return mesh_error_at_token(r, "the face corner '%s' has more than three parts (v/vt/vn)", t);
     if (resolve_index(r, t, v_length, s->position_count, &vertex_kind, &v) != 0)
@@ -145,7 +145,7 @@ static int read_corner(mesh_reader *r, obj_state *s, long *vertex)
 static int read_face(mesh_reader *r, obj_state *s)
 {
     mesh_fan fan;
-    long vertex;
+    long vertex = -1;
     int line = r->token_line, column = r->token_column, status;
     mesh_fan_start(&fan);
     while ((status = mesh_token(r, 1)) > 0)

@@ -128,7 +128,7 @@ static void check_binary_mesh(const mesh_result *r)
 {
     ck_assert_int_eq(r->status, 0);
     ck_assert_int_eq(r->triangles, 2);
-    ck_assert_corner(r, 0, 0, (double)0.1f, 0.0, -2.0);
+    ck_assert_corner(r, 0, 0, (double)xs[0], 0.0, -2.0); /* the float 0.1 (see test_mesh_stl.c) */
     ck_assert_corner(r, 0, 2, 1.0, 1.0 / 3.0, 3.0);
     ck_assert_corner(r, 1, 2, 0.0, 1.0, 300.0);
     ck_assert(trianglelist_has_normals(r->list));

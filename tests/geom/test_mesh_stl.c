@@ -34,7 +34,10 @@ static unsigned char *binary_stl(const char *header, const float (*corners)[9], 
     return p;
 }
 
-/* Two triangles of a unit square sharing an edge; 0.1f is not 0.1. */
+/* Two triangles of a unit square sharing an edge; the float 0.1 is not
+ * 0.1. (Expected values are read back from the array: where float
+ * arithmetic is carried in double, FLT_EVAL_METHOD 1 as on s390x, the
+ * constant 0.1f itself may keep double precision; a float object may not.) */
 static const float square[2][9] = {{0, 0, 0, 1, 0, 0, 1, 1, 0.1f}, {0, 0, 0, 1, 1, 0.1f, 0, 1, 0}};
 
 START_TEST(test_binary_corners_are_the_floats_exactly)
@@ -47,8 +50,8 @@ START_TEST(test_binary_corners_are_the_floats_exactly)
     ck_assert_int_eq(trianglelist_count(r.list), 2);
     ck_assert_int_eq(trianglelist_vertex_count(r.list), 4); /* the shared edge: 4, not 6 */
     ck_assert_corner(&r, 0, 1, 1.0, 0.0, 0.0);
-    ck_assert_corner(&r, 0, 2, 1.0, 1.0, (double)0.1f);
-    ck_assert(mesh_corner_of(&r, 0, 2).z != 0.1);
+    ck_assert_corner(&r, 0, 2, 1.0, 1.0, (double)square[0][8]);
+    ck_assert(mesh_corner_of(&r, 0, 2).z != 0.1 && (double)square[0][8] != 0.1);
     ck_assert_corner(&r, 1, 2, 0.0, 1.0, 0.0);
     ck_assert_int_eq(r.warnings.count, 0);
     mesh_result_free(&r);
@@ -64,7 +67,7 @@ START_TEST(test_binary_starting_with_solid_is_binary)
     mesh_result r;
     ck_assert_int_eq(mesh_read_bytes(MESH_FORMAT_STL, file, size, &r), 0);
     ck_assert_int_eq(r.triangles, 2);
-    ck_assert_corner(&r, 1, 1, 1.0, 1.0, (double)0.1f);
+    ck_assert_corner(&r, 1, 1, 1.0, 1.0, (double)square[1][5]);
     mesh_result_free(&r);
     free(file);
 }
