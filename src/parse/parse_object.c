@@ -346,6 +346,8 @@ static void trianglelist_mesh_file(parser *p, shape_params *s, mesh_format forma
         srcloc_format(load_error.loc, where, sizeof where);
         parse_error(p, loc, "%s: %s", where, load_error.message);
     }
+    if (scene_add_input_file(p->scene, path, "mesh file") != 0) /* never an output */
+        parse_out_of_memory(p);
     s->list_count += added;
 }
 
@@ -686,4 +688,17 @@ object *parse_object_section(parser *p, int in_csg)
     if (syntax)
         return shape_section(p, syntax);
     return csg_section(p);
+}
+
+void parse_object_words(scene_word_visitor visit, void *user)
+{
+    int i;
+    for (i = 0; i < SHAPE_COUNT; i++) {
+        visit(user, SCENE_WORD_SECTION, shape_table[i].section);
+        parse_visit_words(visit, user, shape_table[i].keywords, SCENE_WORD_KEYWORD);
+    }
+    parse_visit_words(visit, user, general_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, bounding_box_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, bounding_sphere_words, SCENE_WORD_KEYWORD);
+    parse_visit_words(visit, user, csg_words, SCENE_WORD_KEYWORD);
 }

@@ -86,6 +86,10 @@ void scene_free(scene *s)
     }
     for (i = 0; i < s->string_count; i++)
         free(s->strings[i]);
+    for (i = 0; i < s->input_file_count; i++)
+        free(s->input_files[i]);
+    free(s->input_files);
+    free(s->input_file_kinds);
     free(s->all_objects);
     free(s->objects);
     free(s->lights);
@@ -160,6 +164,28 @@ const char *scene_keep_string(scene *s, const char *text)
     return copy;
 }
 
+int scene_add_input_file(scene *s, const char *path, const char *kind)
+{
+    char *copy;
+    char **grown = rl_grow_array(s->input_files, &s->input_file_capacity, s->input_file_count + 1,
+                                 sizeof *s->input_files);
+    const char **kinds;
+    if (!grown)
+        return -1;
+    s->input_files = grown;
+    kinds = rl_grow_array(s->input_file_kinds, &s->input_file_kind_capacity, s->input_file_count + 1,
+                          sizeof *s->input_file_kinds);
+    if (!kinds)
+        return -1;
+    s->input_file_kinds = kinds;
+    kinds[s->input_file_count] = kind;
+    copy = rl_strdup(path);
+    if (!copy)
+        return -1;
+    s->input_files[s->input_file_count++] = copy;
+    return 0;
+}
+
 /* 4.4.11.1: file names are used as written (case-sensitive where the system
  * is). A relative name that is not found from the current directory is
  * tried beside the scene file, so scenes render from any directory. The
@@ -190,6 +216,14 @@ static int file_exists(const char *path)
     return 1;
 }
 
+void scene_set_image_maps_srgb(scene *s, int srgb)
+{
+    int i;
+    for (i = 0; i < s->texture_count; i++)
+        if (s->textures[i]->image)
+            s->textures[i]->image->srgb = srgb;
+}
+
 const raster *scene_load_image(scene *s, const char *path, image_format format, srcloc loc, rl_error *err)
 {
     struct scene_image **grown, *entry;
@@ -217,6 +251,14 @@ const raster *scene_load_image(scene *s, const char *path, image_format format, 
     }
     if (image_read_file(chosen, format, &entry->raster, &read_error) != 0) {
         rl_error_set(err, loc, "cannot use image '%s': %s", path, read_error.message);
+        free(entry->path);
+        free(entry);
+        free(beside);
+        return NULL;
+    }
+    if (scene_add_input_file(s, chosen, "image file") != 0) {
+        rl_error_set(err, loc, "out of memory loading image '%s'", path);
+        raster_free(&entry->raster);
         free(entry->path);
         free(entry);
         free(beside);
