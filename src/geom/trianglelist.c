@@ -482,18 +482,62 @@ static void shrink_to_fit(trianglelist_shape *list)
 
 /* Degenerate triangles out, unused vertices out, normals for a smooth list
  * (none kept for a flat one), arrays trimmed. */
-static int finish_mesh(trianglelist_shape *list, rl_error *err)
+/* A flat list keeps no normals: the vertices that differed only by the
+ * file's normals (a PLY written corner by corner with each facet's normal)
+ * become one, as if the file had given none. The positions stay in the
+ * order they first appear. 0, or -1 when out of memory. */
+static int merge_by_position(trianglelist_shape *list)
+{
+    long count = list->vertex_count, i;
+    uint32_t *renumber = rl_malloc_array((size_t)count, sizeof *renumber);
+    int k;
+    if (!renumber)
+        return -1;
+    free(list->normals);
+    list->normals = NULL;
+    list->vertex_count = 0; /* the table starts empty */
+    if (resize_table(list, count) != 0) {
+        list->vertex_count = count;
+        free(renumber);
+        return -1;
+    }
+    for (i = 0; i < count; i++) {
+        vec3 p = list->vertices[i];
+        uint64_t h = vertex_hash(p, no_normal);
+        size_t slot = find_slot(list, h, p, no_normal);
+        if (list->table.slots[slot] == VERTEX_ENTRY_EMPTY) {
+            list->vertices[list->vertex_count] = p; /* (never ahead of i) */
+            list->table.slots[slot] = entry_make(h, list->vertex_count++);
+        }
+        renumber[i] = (uint32_t)entry_index(list->table.slots[slot]);
+    }
+    for (i = 0; i < list->triangle_count; i++)
+        for (k = 0; k < 3; k++)
+            list->triangles[i].vertex[k] = renumber[list->triangles[i].vertex[k]];
+    free(renumber);
+    return 0;
+}
+
+static void free_table(trianglelist_shape *list)
 {
     free(list->table.slots);
     free(list->table.recent);
     memset(&list->table, 0, sizeof list->table);
+}
+
+/* Degenerate triangles out, unused vertices out, normals for a smooth list
+ * (none kept for a flat one), arrays trimmed. */
+static int finish_mesh(trianglelist_shape *list, rl_error *err)
+{
+    int status = 0;
+    free_table(list);
     list->degenerate_count = drop_degenerate(list);
-    if (!list->smooth || list->triangle_count == 0) {
-        free(list->normals);
-        list->normals = NULL;
+    if (list->normals && (!list->smooth || list->triangle_count == 0)) {
+        status = merge_by_position(list);
+        free_table(list);
     }
-    if (drop_unused_vertices(list) != 0 || (list->smooth && list->triangle_count > 0 &&
-                                            compute_vertex_normals(list) != 0)) {
+    if (status != 0 || drop_unused_vertices(list) != 0 ||
+        (list->smooth && list->triangle_count > 0 && compute_vertex_normals(list) != 0)) {
         rl_error_set(err, list->base.loc, "out of memory preparing a trianglelist of %ld triangles",
                      list->triangle_count);
         return -1;
@@ -692,8 +736,7 @@ static bbox trianglelist_bounds(const object *o)
 static void trianglelist_destroy(object *o)
 {
     trianglelist_shape *list = as_list(o);
-    free(list->table.slots);
-    free(list->table.recent);
+    free_table(list);
     free(list->vertices);
     free(list->normals);
     free(list->triangles);

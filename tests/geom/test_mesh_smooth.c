@@ -162,6 +162,34 @@ START_TEST(test_without_smooth_the_facets_are_flat)
 }
 END_TEST
 
+/* Two triangles sharing an edge, each corner with its facet's normal (as
+ * a PLY written corner by corner has them): six vertices while building;
+ * a flat list merges them by position (four), a smooth one keeps them. */
+START_TEST(test_flat_lists_merge_what_normals_kept_apart)
+{
+    static const double corners[2][3][3] = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0.5}, {0, 1, 0}}};
+    vec3 up = vec3_make(0, 0, 1), tilted = vec3_make(-0.5, -0.5, 1);
+    int smooth, t, k;
+    for (smooth = 0; smooth < 2; smooth++) {
+        object *list = trianglelist_new();
+        long index[3];
+        for (t = 0; t < 2; t++) {
+            for (k = 0; k < 3; k++)
+                index[k] = trianglelist_vertex(list, vec3_make(corners[t][k][0], corners[t][k][1], corners[t][k][2]),
+                                               t == 0 ? &up : &tilted);
+            ck_assert_int_eq(trianglelist_add_indexed(list, index[0], index[1], index[2]), 0);
+        }
+        ck_assert_int_eq(trianglelist_vertex_count(list), 6);
+        trianglelist_set_smooth(list, smooth);
+        ck_assert_int_eq(prepare_list(list), 0);
+        ck_assert_int_eq(trianglelist_vertex_count(list), smooth ? 6 : 4);
+        ck_assert_int_eq(trianglelist_kept_count(list), 2);
+        ck_assert(trianglelist_has_normals(list) == smooth);
+        list->ops->destroy(list);
+    }
+}
+END_TEST
+
 /* ---- a UV sphere against the analytic one --------------------------------- */
 
 #define SLICES 48
@@ -324,6 +352,7 @@ Suite *suite_mesh_smooth(void)
     tcase_add_test(tc, test_file_normals_are_interpolated);
     tcase_add_test(tc, test_corner_normals_face_the_triangles_side);
     tcase_add_test(tc, test_without_smooth_the_facets_are_flat);
+    tcase_add_test(tc, test_flat_lists_merge_what_normals_kept_apart);
     tcase_add_test(tc, test_smooth_uv_sphere_is_close_to_the_sphere);
     suite_add_tcase(s, tc);
     return s;
