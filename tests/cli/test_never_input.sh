@@ -1,5 +1,5 @@
 # Never the input (docs/output.md): an output, or --stats=FILE, that is the
-# scene file or an image map the scene reads (the same file, however it is
+# scene file, an image map or a mesh file the scene reads (the same file, however it is
 # spelt: ./, an absolute path, a hard link, a symbolic link; a map found
 # beside the scene) is refused before rendering, exit 2, nothing touched.
 . "$(dirname "$0")/lib.sh"
@@ -54,6 +54,18 @@ unchanged "--stats"
 [ ! -e out.tga ] || fail "--stats naming the scene: the picture was rendered anyway"
 expect_status 2 "$RAYLAB" -isub/scene.rl -oout.tga --stats=out.tga -w8 -h6
 expect_stderr "out.tga: error: --stats and -o name the same file"
+# a mesh file a Trianglelist loads (found beside the scene), as -o and as --stats
+printf 'solid t\nfacet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\nendsolid t\n' >sub/part.stl
+cp sub/part.stl part.orig
+printf 'Trianglelist: stl part.stl :end Light: :end\n' >mesh.rl
+mv mesh.rl sub/mesh.rl
+for out in "-osub/part.stl" "--stats=sub/part.stl -omesh.tga"; do
+  expect_status 2 "$RAYLAB" -isub/mesh.rl $out -w8 -h6 -ftga
+  expect_stderr "sub/part.stl: error: this is the mesh file sub/part.stl, which the scene reads: writing it would destroy it"
+  cmp -s sub/part.stl part.orig || fail "$out: the mesh file changed"
+done
+[ ! -e mesh.tga ] || fail "--stats naming the mesh: the picture was rendered anyway"
+rm sub/part.stl sub/mesh.rl
 # a different file of the same name elsewhere is fine
 cp sub/scene.rl other.rl
 expect_status 0 "$RAYLAB" -isub/scene.rl -oscene.rl -w8 -h6 -ftga

@@ -1,8 +1,7 @@
 # The bad-mesh corpus: a Trianglelist loading each file of meshes/ (with
 # the keyword meshes.txt gives) fails at the file name's position with the
 # message meshes.txt states (which names the place in the mesh file),
-# status 1, no crash or sanitizer report, no output touched; and a mesh
-# file is never written as the output.
+# status 1, no crash or sanitizer report, no output touched.
 . "$RAYLAB_SOURCE_DIR/tests/cli/lib.sh"
 corpus="$RAYLAB_SOURCE_DIR/tests/corpus"
 cd "$work"
@@ -28,16 +27,6 @@ while IFS="$tab" read -r file keyword message; do
   [ -f "$file" ] && rm -f "$file"
 done <"$corpus/meshes.txt"
 [ "$count" -ge 45 ] || fail "only $count corpus meshes"
-# A mesh file the scene reads is never an output (status 2, the file kept).
-printf 'solid t\nfacet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\nendsolid t\n' >good.stl
-cp good.stl good.orig
-printf 'Trianglelist: stl good.stl :end Light: :end\n' >scene.rl
-"$RAYLAB" -iscene.rl -ogood.stl -ftga >out 2>err
-got=$?
-[ "$got" = 2 ] || fail "-o naming the mesh: exit status $got, expected 2: $(head -c 300 err)"
-grep -qF "good.stl: error: this is the mesh file good.stl, which the scene reads: writing it would destroy it" err ||
-  fail "-o naming the mesh: $(head -c 300 err)"
-cmp -s good.stl good.orig || fail "-o naming the mesh: the mesh was touched"
 # Every file of meshes/ is in the list.
 for f in "$corpus"/meshes/*; do
   grep -q "^$(basename "$f")$tab" "$corpus/meshes.txt" || fail "$(basename "$f") is not in meshes.txt"
