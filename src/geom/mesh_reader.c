@@ -359,6 +359,13 @@ int mesh_read_file(object *list, const char *path, mesh_format format, srcloc or
     }
     r.next = r.end = r.buffer;
     status = read_with(&r, format, triangles);
+    if (r.io_error) {
+        /* The system could not read it (a directory, where the ISO platform
+         * layer cannot tell one from a file; a failing disk): that, rather
+         * than what the missing bytes made of the file. */
+        rl_error_set(err, origin, "cannot read the %s file '%s': %s", title, path, strerror(r.io_error));
+        status = -1;
+    }
     free(r.buffer);
     fclose(r.file);
     return status;

@@ -134,6 +134,13 @@ START_TEST(test_files_are_found_as_images_are)
 }
 END_TEST
 
+/* The tests' environment names the platform layer (tests/CMakeLists.txt). */
+static int platform_is_iso(void)
+{
+    const char *layer = getenv("RAYLAB_PLATFORM");
+    return layer && strcmp(layer, "iso") == 0;
+}
+
 /* Every error is at the file's name in the scene; one inside the file
  * names its place there first ("DIR/t.obj:1:1: ..."). */
 static const struct {
@@ -143,7 +150,8 @@ static const struct {
     const char *message;
 } error_cases[] = {
     {"Trianglelist:\n  stl missing.stl\n:end Light: :end", 2, 7, NULL, "cannot read the STL file 'missing.stl': "},
-    {"Trianglelist:\n  obj .\n:end Light: :end", 2, 7, NULL, "cannot read the OBJ file '.': it is not a regular file"},
+    /* (the ISO platform layer cannot tell a directory from a file: reading it fails instead) */
+    {"Trianglelist:\n  obj .\n:end Light: :end", 2, 7, NULL, "cannot read the OBJ file '.': "},
     {"Trianglelist:\n  ply t.obj\n:end Light: :end", 2, 7, "/t.obj:1:1: ",
      "not a PLY file (it does not start with 'ply')"},
     {"Trianglelist:\n  obj t.ply\n:end Light: :end", 2, 7, "/t.ply: ", "the OBJ file holds no triangles"},
@@ -175,6 +183,8 @@ START_TEST(test_errors)
     }
     ck_assert_msg(strncmp(message, error_cases[_i].message, strlen(error_cases[_i].message)) == 0,
                   "case %d: '%s', expected '%s...'", _i, message, error_cases[_i].message);
+    if (strstr(error_cases[_i].scene, "obj .") && !platform_is_iso())
+        ck_assert_str_eq(message, "cannot read the OBJ file '.': it is not a regular file");
     mesh_scene_free(&m);
 }
 END_TEST
