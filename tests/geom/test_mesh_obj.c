@@ -175,7 +175,6 @@ Suite *suite_mesh_obj(void)
 {
     Suite *s = suite_create("mesh_obj");
     TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_vertices_faces_and_fans);
     tcase_add_test(tc, test_normals_are_kept_per_corner);
     tcase_add_test(tc, test_ignored_statements_one_warning);

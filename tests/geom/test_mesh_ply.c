@@ -365,7 +365,6 @@ Suite *suite_mesh_ply(void)
 {
     Suite *s = suite_create("mesh_ply");
     TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_ascii_any_order_lists_and_other_elements);
     tcase_add_test(tc, test_binary_both_byte_orders_read_the_same_values);
     tcase_add_test(tc, test_every_scalar_type);

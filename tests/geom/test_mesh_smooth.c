@@ -346,7 +346,6 @@ Suite *suite_mesh_smooth(void)
 {
     Suite *s = suite_create("mesh_smooth");
     TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_vertex_normals_are_angle_weighted);
     tcase_add_test(tc, test_smooth_memory_budget);
     tcase_add_test(tc, test_file_normals_are_interpolated);

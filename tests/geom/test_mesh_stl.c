@@ -357,7 +357,6 @@ Suite *suite_mesh_stl(void)
 {
     Suite *s = suite_create("mesh_stl");
     TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_binary_corners_are_the_floats_exactly);
     tcase_add_test(tc, test_binary_starting_with_solid_is_binary);
     tcase_add_test(tc, test_truncated_binary_starting_with_solid);

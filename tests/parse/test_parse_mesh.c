@@ -193,7 +193,6 @@ Suite *suite_parse_mesh(void)
 {
     Suite *s = suite_create("parse_mesh");
     TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_files_repeated_and_mixed_with_corners);
     tcase_add_test(tc, test_smooth);
     tcase_add_test(tc, test_files_are_found_as_images_are);
