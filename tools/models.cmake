@@ -1,3 +1,10 @@
+# rl-bench-mesh: where the time of loading a mesh file goes
+# (docs/performance.md, "Meshes from files"). A tool, not a test.
+add_executable(rl-bench-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bench_mesh.c)
+raylab_posix_target(rl-bench-mesh)
+target_include_directories(rl-bench-mesh PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rl-bench-mesh PRIVATE raylab_core)
+
 # Meshes of the scenes in scenes/models/, made from OpenSCAD's own example
 # models when OpenSCAD (Debian `openscad`) is installed: each is written
 # beside its scene (git ignores it; a mesh file is not committed), once,
