@@ -94,8 +94,8 @@ static void warn_format_disagreement(const job *j)
 }
 
 /* Never the input (docs/output.md): a file RayLab writes must not be the
- * scene or an image map it reads, however spelt (the same device and
- * inode). */
+ * scene, an image map or a mesh file it reads, however spelt (the same
+ * device and inode). */
 static int check_not_an_input(const job *j, const char *path, rl_error *err)
 {
     const scene *s = j->scene;
@@ -112,9 +112,8 @@ static int check_not_an_input(const job *j, const char *path, rl_error *err)
     }
     for (i = 0; i < s->input_file_count; i++) {
         if (platform_same_file(path, s->input_files[i])) {
-            rl_error_set(err, srcloc_file(path),
-                         "this is the image file %s, which the scene reads: writing it would destroy it",
-                         s->input_files[i]);
+            rl_error_set(err, srcloc_file(path), "this is the %s %s, which the scene reads: writing it would destroy it",
+                         s->input_file_kinds[i], s->input_files[i]);
             return -1;
         }
     }

@@ -20,10 +20,10 @@ syn keyword raylabKeyword ambient and antialiasjitter antialiasrec antialiasthre
 syn keyword raylabKeyword backgroundcolor bounding center centre color colormap colour corners
 syn keyword raylabKeyword default diffuse display end filter fogcolor fogdistance format gamma
 syn keyword raylabKeyword height iff interpolate invert ior jitter location maptype matype minus
-syn keyword raylabKeyword move nointerpolate none normal noshadow notile offset or pattern phong
-syn keyword raylabKeyword phongsize picheight picwidth plus png ppm quickscan radius recdepth
-syn keyword raylabKeyword reflect rendermethod rotate scale shadow size softness start tga tile
-syn keyword raylabKeyword trace turbulence twist viewpoint whirl
+syn keyword raylabKeyword move nointerpolate none normal noshadow notile obj offset or pattern phong
+syn keyword raylabKeyword phongsize picheight picwidth plus ply png ppm quickscan radius recdepth
+syn keyword raylabKeyword reflect rendermethod rotate scale shadow size smooth softness start stl
+syn keyword raylabKeyword tga tile trace turbulence twist viewpoint whirl
 syn keyword raylabValue angular blurb checker circles cylindrical gradient linear mandel marble
 syn keyword raylabValue planar quick rings softmarble spherical spots squares srgb wood
 
