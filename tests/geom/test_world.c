@@ -264,10 +264,10 @@ START_TEST(test_plain_spheres_match_object_intersect)
     scene *s = sphere_cloud(500);
     geom_ctx ctx;
     draw d = {41, 0};
-    int i, j, hits = 0;
+    int i, j, hits = 0, rays = (int)test_trials(5000, 500);
     geom_ctx_init(&ctx);
     prepare(s, 1);
-    for (i = 0; i < 5000; i++) {
+    for (i = 0; i < rays; i++) {
         ray r;
         hit h, best;
         int found = 0, best_index = -1, got;
@@ -289,7 +289,7 @@ START_TEST(test_plain_spheres_match_object_intersect)
                           !h.flipped,
                       "ray %d: world t %.17g, object_intersect t %.17g (object %d)", i, h.t, best.t, best_index);
     }
-    ck_assert_msg(hits > 1000, "only %d hits: the test is too weak", hits);
+    ck_assert_msg(hits > rays / 5, "only %d hits of %d rays: the test is too weak", hits, rays);
     geom_ctx_free(&ctx);
     scene_free(s);
 }
@@ -372,13 +372,13 @@ START_TEST(test_transmission_matches_every_object)
     scene *with = shadow_scene(filtering), *without = shadow_scene(filtering);
     geom_ctx ctx;
     draw d = {19, 0};
-    int i, black = 0, tinted = 0, clear = 0;
+    int i, black = 0, tinted = 0, clear = 0, rays = (int)test_trials(20000, 2000);
     geom_ctx_init(&ctx);
     prepare(with, 1);
     prepare(without, 0);
     scene_geometry_free(without->geometry);
     without->geometry = NULL;
-    for (i = 0; i < 20000; i++) {
+    for (i = 0; i < rays; i++) {
         vec3 from = next_in_cube(&d, 18.0), to = next_in_cube(&d, 18.0);
         vec3 delta = vec3_sub(to, from);
         double distance = vec3_length(delta);
@@ -405,7 +405,7 @@ START_TEST(test_transmission_matches_every_object)
         else
             tinted++;
     }
-    ck_assert_msg(black > 1000 && clear > 1000 && (filtering == 0 ? tinted == 0 : tinted > 100),
+    ck_assert_msg(black > rays / 20 && clear > rays / 20 && (filtering == 0 ? tinted == 0 : tinted > rays / 200),
                   "%d filtering: %d black, %d clear, %d tinted: the test is too weak", filtering, black, clear, tinted);
     geom_ctx_free(&ctx);
     scene_free(with);
