@@ -23,15 +23,16 @@ static inline double fp_next_up(double x)
     return nextafter(x, INFINITY);
 #else
     uint64_t bits;
-    if (isnan(x) || x == INFINITY)
-        return x;
-    if (x == 0.0)
-        return 4.9406564584124654e-324; /* the smallest subnormal */
     memcpy(&bits, &x, sizeof bits);
-    if (x > 0.0)
+    if (x > 0.0 && x < INFINITY) { /* the common case first: one test */
         bits++;
-    else
-        bits--;
+    } else {
+        if (isnan(x) || x == INFINITY)
+            return x;
+        if (x == 0.0)
+            return 4.9406564584124654e-324; /* the smallest subnormal */
+        bits--; /* negative, down to -DBL_MAX and -infinity */
+    }
     memcpy(&x, &bits, sizeof x);
     return x;
 #endif
