@@ -1,6 +1,6 @@
 /* The command line of 3.2: each flag with its argument attached (-w320),
  * in any order, overriding the scene's Globals; plus our additions (-c,
- * --rows, --stats, --progress, --help, --version). */
+ * --rows, --stats, --progress, --help, --version, -j). */
 #ifndef RAYLAB_OPTIONS_H
 #define RAYLAB_OPTIONS_H
 
@@ -43,6 +43,8 @@ typedef struct options {
     int interrupt_after;          /* --interrupt-after=N: raise SIGINT after N rows (a test hook) */
     int has_weight_cutoff;
     double weight_cutoff;         /* --weight-cutoff=W (benchmarks; docs/shading.md) */
+    int has_jobs, jobs;           /* -j<n>, --jobs=<n>: tracer processes */
+    int block_rows;               /* --block-rows=K (benchmarks; docs/output.md), 0 for the default */
 } options;
 
 /* Returns 0, or -1 with a one-line message (no "error:" prefix). */

@@ -51,4 +51,51 @@ int render_row(render_ctx *ctx, int y, unsigned char *rgb_out, rl_error *err);
 /* Counters so far (intersection tests are gathered when called). */
 void render_ctx_stats(render_ctx *ctx, render_stats *out);
 
+/* ---- rows rendered apart (docs/output.md, "Several processes") ----
+ * A row's pixels never depend on the rows rendered before it (every sample
+ * is a function of its position), and neither do the counts of a camera
+ * ray: no light's blocker is carried from one camera ray to the next. What
+ * depends on the order is the anti-aliasing grid line a row shares with the
+ * row above. Rendered in turn, the two trace it once; a row rendered without
+ * the row above just before it traces the samples of that line it needs
+ * itself. So that rows rendered apart (blocks of rows in several processes)
+ * add up to what one process counts, such a row lists the samples of its top
+ * line it traced, with what each cost, the row above tells which samples of
+ * its bottom line it traced, and the counts of the samples both traced are
+ * taken off once (render_shared_line_counts). */
+
+/* A sample of a row's top grid line and what tracing it counted. */
+typedef struct render_line_sample {
+    long column; /* 0 .. render_grid_columns() - 1 */
+    render_stats counts;
+} render_line_sample;
+
+/* The points of a grid line (width * cells + 1); 0 at level 0, which has
+ * no grid. */
+long render_grid_columns(const render_ctx *ctx);
+
+/* Makes render_row list the top-line samples it traces itself (off by
+ * default: one process rendering the rows in turn needs none of it). */
+void render_ctx_record_top_lines(render_ctx *ctx);
+
+/* After render_row(y): the samples of row y's top grid line that it traced
+ * itself because the row above was not the last rendered in this context
+ * (*count 0 otherwise, at level 0, and without render_ctx_record_top_lines). */
+const render_line_sample *render_row_top_samples(const render_ctx *ctx, long *count);
+
+/* After render_row(y): for each point of row y's bottom grid line, 1 when it
+ * was traced, else 0 (render_grid_columns bytes). */
+void render_row_bottom_traced(const render_ctx *ctx, unsigned char *traced);
+
+/* The counts of the top-line samples of a row that the row above traced too
+ * (traced_above: that row's render_row_bottom_traced). */
+void render_shared_line_counts(const render_line_sample *top, long count, const unsigned char *traced_above,
+                               render_stats *shared);
+
+/* sum += part, field by field. */
+void render_stats_add(render_stats *sum, const render_stats *part);
+/* out = later - earlier, field by field (the counts of what happened in
+ * between). */
+void render_stats_difference(render_stats *out, const render_stats *later, const render_stats *earlier);
+
 #endif

@@ -10,6 +10,9 @@
 /* The same limits as the Globals keywords (docs/limits.md). */
 #define SIDE_MAX 1000000L
 #define RECDEPTH_MAX 100000000L
+/* Tracer processes for -j: more than any machine we know has cores, and
+ * few enough that the parent's two pipes a worker fit any file limit. */
+#define JOBS_MAX 256
 
 static int fail(char *message, size_t size, const char *format, ...) RL_PRINTF(3, 4);
 
@@ -84,13 +87,14 @@ typedef struct value_flag {
     int kind;
 } value_flag;
 
-enum { F_INPUT, F_OUTPUT, F_FORMAT, F_WIDTH, F_HEIGHT, F_DISPLAY, F_RECDEPTH, F_AA_LEVEL, F_AA_THRESHOLD, F_AA_JITTER };
+enum { F_INPUT, F_OUTPUT, F_FORMAT, F_WIDTH, F_HEIGHT, F_DISPLAY, F_RECDEPTH, F_AA_LEVEL, F_AA_THRESHOLD, F_AA_JITTER,
+       F_JOBS };
 
 /* Longest names first, so "-ar" is not read as "-a" + "r". */
 static const value_flag value_flags[] = {
     {"-ar", F_AA_LEVEL}, {"-at", F_AA_THRESHOLD}, {"-aj", F_AA_JITTER}, {"-i", F_INPUT},
     {"-o", F_OUTPUT},    {"-f", F_FORMAT},        {"-w", F_WIDTH},      {"-h", F_HEIGHT},
-    {"-d", F_DISPLAY},   {"-r", F_RECDEPTH},
+    {"-d", F_DISPLAY},   {"-r", F_RECDEPTH},      {"-j", F_JOBS},
 };
 
 static int *given_flag(options *o, int kind, int *has_input, int *has_output)
@@ -114,6 +118,8 @@ static int *given_flag(options *o, int kind, int *has_input, int *has_output)
         return &o->has_aa_level;
     case F_AA_THRESHOLD:
         return &o->has_aa_threshold;
+    case F_JOBS:
+        return &o->has_jobs;
     default:
         return &o->has_aa_jitter;
     }
@@ -144,6 +150,8 @@ static int set_value(options *o, int kind, const char *flag, const char *value, 
         return integer_value(flag, value, 0, 4, &o->aa_level, message, size);
     case F_AA_THRESHOLD:
         return number_value(flag, value, 0.0, 3.0, &o->aa_threshold, message, size);
+    case F_JOBS:
+        return integer_value(flag, value, 1, JOBS_MAX, &o->jobs, message, size);
     default:
         return number_value(flag, value, 0.0, 1.0, &o->aa_jitter, message, size);
     }
@@ -208,6 +216,13 @@ static int switch_argument(options *o, const char *arg, char *message, size_t si
         o->display_wait = 0;
     } else if (strncmp(arg, "--interrupt-after=", 18) == 0) {
         return integer_value("--interrupt-after", arg + 18, 0, SIDE_MAX, &o->interrupt_after, message, size);
+    } else if (strncmp(arg, "--jobs=", 7) == 0) {
+        if (o->has_jobs)
+            return fail(message, size, "-j and --jobs may be given once, and not both");
+        o->has_jobs = 1;
+        return integer_value("--jobs", arg + 7, 1, JOBS_MAX, &o->jobs, message, size);
+    } else if (strncmp(arg, "--block-rows=", 13) == 0) {
+        return integer_value("--block-rows", arg + 13, 1, SIDE_MAX, &o->block_rows, message, size);
     } else if (strncmp(arg, "--weight-cutoff=", 16) == 0) {
         o->has_weight_cutoff = 1;
         return number_value("--weight-cutoff", arg + 16, 0.0, 1.0, &o->weight_cutoff, message, size);
@@ -265,6 +280,8 @@ void options_print_help(FILE *out)
           "  -t           full trace (the default)\n"
           "  -l           list the display modes and exit\n"
           "  -c           continue an interrupted render into the same output\n"
+          "  -j<n>        render with n tracer processes (--jobs=<n>; default: one a processor);\n"
+          "               the picture and its statistics are the same for every n\n"
           "  --rows=A:B   render only rows A to B-1 into a strip image (tools/rl-join joins strips)\n"
           "  --stats      print statistics at the end; --stats=FILE writes them as JSON\n"
           "  --progress   show progress even when stderr is not a terminal; --quiet: never\n"

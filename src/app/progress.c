@@ -83,6 +83,10 @@ void stats_print(FILE *out, const run_summary *r, const render_stats *s)
         if (s->intersection_tests[i])
             fprintf(out, "    %-14s %14llu\n", kind_names[i], s->intersection_tests[i]);
     fprintf(out, "  time            %14.3f s  (CPU %.3f s)\n", r->seconds, r->cpu_seconds);
+    fprintf(out, "  processes       %14d", r->processes);
+    if (r->processes > 1)
+        fprintf(out, "  (rays traced twice where their blocks meet: %llu)", r->rays_traced_again);
+    fputc('\n', out);
 }
 
 int stats_write_json(const char *path, const run_summary *r, const render_stats *s, rl_error *err)
@@ -108,7 +112,8 @@ int stats_write_json(const char *path, const run_summary *r, const render_stats 
         fprintf(f, "%s\"%s\": %llu", first ? "" : ", ", kind_names[i], s->intersection_tests[i]);
         first = 0;
     }
-    fprintf(f, "},\n  \"seconds\": %.6f,\n  \"cpu_seconds\": %.6f\n}\n", r->seconds, r->cpu_seconds);
+    fprintf(f, "},\n  \"seconds\": %.6f,\n  \"cpu_seconds\": %.6f,\n", r->seconds, r->cpu_seconds);
+    fprintf(f, "  \"processes\": %d,\n  \"rays_traced_again\": %llu\n}\n", r->processes, r->rays_traced_again);
     ok = !ferror(f);
     ok = fclose(f) == 0 && ok;
     if (!ok) {

@@ -8,6 +8,7 @@
 #include "app/app.h"
 #include "geom/world.h"
 #include "platform/platform.h"
+#include "platform/process.h"
 #include "raylab/display.h"
 #include "raylab/options.h"
 #include "raylab/parser.h"
@@ -26,6 +27,7 @@ typedef struct job {
     image_format format;
     int display_mode;
     int row_begin, row_end; /* picture rows to render, end exclusive */
+    int processes, block_rows; /* -j, and --block-rows (0 when not given) */
 } job;
 
 static void print_warning(void *user, srcloc loc, const char *message)
@@ -101,6 +103,8 @@ static int job_setup(job *j, rl_error *err, int *status)
 {
     apply_overrides(j);
     j->format = choose_format(j);
+    j->processes = j->opts->has_jobs ? j->opts->jobs : platform_processor_count();
+    j->block_rows = j->opts->block_rows; /* 0: jobs.c chooses */
     j->row_begin = 0;
     j->row_end = j->settings.height;
     if (j->opts->has_rows) {
@@ -144,6 +148,10 @@ typedef struct run_state {
     int first_row; /* the first row this process renders (after a resume) */
     int rows_done; /* rows in the output so far */
     progress progress;
+    jobs *jobs;        /* the worker processes, when there are */
+    int processes;     /* the tracer processes that rendered */
+    render_stats stats; /* their counts, summed */
+    render_stats traced_again; /* what workers traced twice */
 } run_state;
 
 /* A display asked for with -d that cannot open is an error; one a scene's
@@ -204,6 +212,23 @@ static int resume_rows(run_state *st, rl_error *err, int *complete)
     return 0;
 }
 
+/* A finished row, in order: to the output, the display and the progress
+ * line (the one place rows go, from this process or from workers). */
+static int deliver_row(void *user, int y, const unsigned char *rgb, rl_error *err)
+{
+    run_state *st = user;
+    job *j = st->job;
+    if (st->has_output && output_write_row(&st->out, rgb, err) != 0)
+        return -1;
+    display_show_row(st->display, y - j->row_begin, rgb);
+    st->rows_done++;
+    progress_update(&st->progress, st->rows_done);
+    if (j->opts->interrupt_after > 0 && y + 1 - (j->row_begin + st->first_row) == j->opts->interrupt_after)
+        raise(SIGINT); /* the test hook: as if ctrl-c came during the next row */
+    return 0;
+}
+
+/* -j1: every row in this process, in turn. */
 static int render_rows(run_state *st, rl_error *err)
 {
     job *j = st->job;
@@ -211,24 +236,49 @@ static int render_rows(run_state *st, rl_error *err)
     for (y = j->row_begin + st->rows_done; y < j->row_end; y++) {
         if (platform_interrupt_count())
             break;
-        if (render_row(st->ctx, y, st->row, err) != 0)
+        if (render_row(st->ctx, y, st->row, err) != 0 || deliver_row(st, y, st->row, err) != 0)
             return -1;
-        if (st->has_output && output_write_row(&st->out, st->row, err) != 0)
-            return -1;
-        display_show_row(st->display, y - j->row_begin, st->row);
-        st->rows_done++;
-        progress_update(&st->progress, st->rows_done);
-        if (j->opts->interrupt_after > 0 && y + 1 - (j->row_begin + st->first_row) == j->opts->interrupt_after)
-            raise(SIGINT); /* the test hook: as if ctrl-c came during the next row */
     }
     return 0;
+}
+
+/* -j<n>: the workers start before the display opens, so that none shares
+ * its connection. A platform that cannot start them renders here. */
+static void start_workers(run_state *st)
+{
+    job *j = st->job;
+    rl_error why;
+    st->processes = 1;
+    if (j->processes < 2)
+        return;
+    st->jobs = jobs_start(st->ctx, st->row, j->settings.width, j->row_begin + st->first_row, j->row_end,
+                          j->block_rows, j->processes, &why);
+    if (why.message[0])
+        fprintf(stderr, "raylab: warning: %s; rendering with %s\n", why.message,
+                st->jobs ? "those" : "this process alone");
+    if (st->jobs)
+        st->processes = jobs_process_count(st->jobs);
+}
+
+static int render_all_rows(run_state *st, rl_error *err)
+{
+    int status;
+    if (!st->jobs) {
+        status = render_rows(st, err);
+        render_ctx_stats(st->ctx, &st->stats);
+        return status;
+    }
+    status = jobs_run(st->jobs, deliver_row, st, err);
+    jobs_stats(st->jobs, &st->stats, &st->traced_again);
+    jobs_end(st->jobs);
+    st->jobs = NULL;
+    return status;
 }
 
 static void report(run_state *st, double started, double cpu_started)
 {
     job *j = st->job;
     run_summary summary;
-    render_stats stats;
     rl_error err;
     int on_terminal = platform_stderr_is_terminal();
     summary.width = j->settings.width;
@@ -236,12 +286,14 @@ static void report(run_state *st, double started, double cpu_started)
     summary.rows_total = j->row_end - j->row_begin;
     summary.rows_done = st->rows_done;
     summary.seconds = platform_seconds() - started;
-    summary.cpu_seconds = platform_cpu_seconds() - cpu_started;
+    summary.cpu_seconds = platform_cpu_seconds() + platform_workers_cpu_seconds() - cpu_started;
     summary.interrupted = platform_interrupt_count() != 0;
-    render_ctx_stats(st->ctx, &stats);
+    summary.processes = st->processes;
+    summary.rays_traced_again = st->traced_again.camera_rays + st->traced_again.shadow_rays +
+                                st->traced_again.reflected_rays + st->traced_again.refracted_rays;
     if (j->opts->print_stats || (on_terminal && j->opts->progress != 0))
-        stats_print(stderr, &summary, &stats);
-    if (j->opts->stats_file && stats_write_json(j->opts->stats_file, &summary, &stats, &err) != 0)
+        stats_print(stderr, &summary, &st->stats);
+    if (j->opts->stats_file && stats_write_json(j->opts->stats_file, &summary, &st->stats, &err) != 0)
         rl_error_print(&err, stderr);
 }
 
@@ -272,7 +324,7 @@ static int run_job(job *j, rl_error *err)
 {
     run_state st;
     int status = EXIT_RAYLAB_ERROR, complete = 0;
-    double started = platform_seconds(), cpu_started = platform_cpu_seconds();
+    double started = platform_seconds(), cpu_started = platform_cpu_seconds() + platform_workers_cpu_seconds();
     memset(&st, 0, sizeof st);
     st.job = j;
     st.row = rl_malloc_array((size_t)j->settings.width, 3);
@@ -299,11 +351,12 @@ static int run_job(job *j, rl_error *err)
             goto done;
         }
     }
+    start_workers(&st);
     if (open_display(&st, err) != 0)
         goto failed;
     progress_start(&st.progress, j->opts->progress > 0 || (j->opts->progress < 0 && platform_stderr_is_terminal()),
                    j->row_end - j->row_begin);
-    if (render_rows(&st, err) != 0)
+    if (render_all_rows(&st, err) != 0)
         goto failed;
     /* Everything shown is on the screen before the image is in place. */
     display_sync(st.display);
@@ -319,6 +372,7 @@ static int run_job(job *j, rl_error *err)
     }
     goto done;
 failed:
+    jobs_end(st.jobs);
     rl_error_print(err, stderr);
     if (st.has_output)
         output_discard(&st.out);

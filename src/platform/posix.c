@@ -118,6 +118,9 @@ void platform_interrupt_install(void)
     action.sa_handler = on_interrupt;
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, NULL);
+    /* SIGTERM and SIGHUP stop a render as ctrl-c does. */
+    sigaction(SIGTERM, &action, NULL);
+    sigaction(SIGHUP, &action, NULL);
 }
 
 int platform_interrupt_count(void) { return (int)interrupt_count; }

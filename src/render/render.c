@@ -18,6 +18,7 @@
 #include "render/render_internal.h"
 #include "render/rng.h"
 #include "util/fp.h"
+#include "util/grow.h"
 
 void render_settings_from_globals(render_settings *rs, const globals *g)
 {
@@ -67,7 +68,8 @@ render_ctx *render_ctx_new(const scene *s, const render_settings *rs, rl_error *
     camera_frame_init(&ctx->camera, &s->camera, rs->width, rs->height);
     geom_ctx_init(&ctx->geom);
     ctx->cache_row = -1;
-    ctx->shadow_cache = calloc(s->light_count > 0 ? (size_t)s->light_count : 1, sizeof *ctx->shadow_cache);
+    ctx->shadow_cache_size = (s->light_count > 0 ? (size_t)s->light_count : 1) * sizeof *ctx->shadow_cache;
+    ctx->shadow_cache = calloc(1, ctx->shadow_cache_size);
     if (!ctx->shadow_cache) {
         rl_error_set(err, srcloc_file(s->file), "out of memory");
         render_ctx_free(ctx);
@@ -88,6 +90,7 @@ void render_ctx_free(render_ctx *ctx)
     geom_ctx_free(&ctx->geom);
     free(ctx->stack);
     free(ctx->cache);
+    free(ctx->top_samples);
     free((void *)ctx->shadow_cache);
     free(ctx);
 }
@@ -103,9 +106,41 @@ void render_ctx_stats(render_ctx *ctx, render_stats *out)
     }
 }
 
+static unsigned long long combine(unsigned long long a, unsigned long long b, int subtract)
+{
+    return subtract ? a - b : a + b;
+}
+
+/* out = a + b or a - b, counter by counter (out may be a). */
+static void stats_combine(render_stats *out, const render_stats *a, const render_stats *b, int subtract)
+{
+    int i;
+    out->pixels = combine(a->pixels, b->pixels, subtract);
+    out->camera_rays = combine(a->camera_rays, b->camera_rays, subtract);
+    out->shadow_rays = combine(a->shadow_rays, b->shadow_rays, subtract);
+    out->reflected_rays = combine(a->reflected_rays, b->reflected_rays, subtract);
+    out->refracted_rays = combine(a->refracted_rays, b->refracted_rays, subtract);
+    out->rays_cut_off = combine(a->rays_cut_off, b->rays_cut_off, subtract);
+    for (i = 0; i < 16; i++)
+        out->intersection_tests[i] = combine(a->intersection_tests[i], b->intersection_tests[i], subtract);
+    out->intersection_total = combine(a->intersection_total, b->intersection_total, subtract);
+}
+
+void render_stats_add(render_stats *sum, const render_stats *part) { stats_combine(sum, sum, part, 0); }
+
+void render_stats_difference(render_stats *out, const render_stats *later, const render_stats *earlier)
+{
+    stats_combine(out, later, earlier, 1);
+}
+
+/* A camera ray's counts depend on that ray alone (render.h): the lights'
+ * blocker cache starts empty for each. (Carried from ray to ray it would
+ * also cost more tests than it saves on the bench scenes:
+ * docs/performance.md.) */
 static rgb trace_through(render_ctx *ctx, double x, double y, uint64_t id)
 {
     ray r;
+    memset((void *)ctx->shadow_cache, 0, ctx->shadow_cache_size);
     r.origin = ctx->camera.eye;
     r.direction = camera_direction(&ctx->camera, x, y);
     return trace_camera_ray(ctx, &r, id);
@@ -161,6 +196,20 @@ void aa_grid_position(const render_ctx *ctx, long gx, long gy, double *px, doubl
     }
 }
 
+/* Traces a sample of the row's top grid line, noting what it counted. */
+static rgb trace_top_sample(render_ctx *ctx, long gx, double px, double py, uint64_t id)
+{
+    render_line_sample *sample = &ctx->top_samples[ctx->top_count++];
+    render_stats before, after;
+    rgb color;
+    render_ctx_stats(ctx, &before);
+    color = trace_through(ctx, px, py, id);
+    render_ctx_stats(ctx, &after);
+    sample->column = gx;
+    render_stats_difference(&sample->counts, &after, &before);
+    return color;
+}
+
 static rgb grid_sample(render_ctx *ctx, long gx, int local_y, int y)
 {
     aa_sample *cell = &ctx->cache[(long)local_y * ctx->cache_columns + gx];
@@ -169,7 +218,10 @@ static rgb grid_sample(render_ctx *ctx, long gx, int local_y, int y)
         uint64_t id = rng_hash4((uint64_t)gx, (uint64_t)gy, (uint64_t)ctx->settings.aa_level, 1);
         double px, py;
         aa_grid_position(ctx, gx, gy, &px, &py);
-        cell->color = trace_through(ctx, px, py, id);
+        if (local_y == 0 && ctx->top_fresh)
+            cell->color = trace_top_sample(ctx, gx, px, py, id);
+        else
+            cell->color = trace_through(ctx, px, py, id);
         cell->done = 1;
     }
     return cell->color;
@@ -225,13 +277,54 @@ static void cache_move_to_row(render_ctx *ctx, int y)
 {
     size_t line = (size_t)ctx->cache_columns * sizeof *ctx->cache;
     int cells = ctx->cells;
+    ctx->top_fresh = 0;
+    ctx->top_count = 0;
     if (ctx->cache_row == y - 1 && y > 0) {
         memmove(ctx->cache, ctx->cache + (size_t)cells * ctx->cache_columns, line);
         memset(ctx->cache + ctx->cache_columns, 0, line * (size_t)cells);
     } else if (ctx->cache_row != y) {
         memset(ctx->cache, 0, line * ((size_t)cells + 1));
+        ctx->top_fresh = ctx->record_top;
     }
     ctx->cache_row = y;
+}
+
+long render_grid_columns(const render_ctx *ctx) { return ctx->cells ? ctx->cache_columns : 0; }
+
+void render_ctx_record_top_lines(render_ctx *ctx)
+{
+    if (!ctx->cells || ctx->top_samples)
+        return;
+    /* each point of the line is traced at most once a row */
+    ctx->top_samples = rl_malloc_array((size_t)ctx->cache_columns, sizeof *ctx->top_samples);
+    if (ctx->top_samples)
+        ctx->record_top = 1;
+    else
+        ctx->out_of_memory = 1;
+}
+
+const render_line_sample *render_row_top_samples(const render_ctx *ctx, long *count)
+{
+    *count = ctx->top_fresh ? ctx->top_count : 0;
+    return ctx->top_samples;
+}
+
+void render_row_bottom_traced(const render_ctx *ctx, unsigned char *traced)
+{
+    const aa_sample *line = ctx->cache + (size_t)ctx->cells * ctx->cache_columns;
+    long x;
+    for (x = 0; ctx->cells && x < ctx->cache_columns; x++)
+        traced[x] = line[x].done ? 1 : 0;
+}
+
+void render_shared_line_counts(const render_line_sample *top, long count, const unsigned char *traced_above,
+                               render_stats *shared)
+{
+    long i;
+    memset(shared, 0, sizeof *shared);
+    for (i = 0; i < count; i++)
+        if (traced_above[top[i].column])
+            render_stats_add(shared, &top[i].counts);
 }
 
 static void render_row_adaptive(render_ctx *ctx, int y, unsigned char *out)

@@ -41,6 +41,7 @@ struct render_ctx {
     render_stats stats;
 
     const object **shadow_cache; /* per light: the last object that blocked it */
+    size_t shadow_cache_size;    /* in bytes */
     pending_ray *stack; /* the tracer's explicit stack: no C recursion */
     int stack_count, stack_capacity;
     int out_of_memory;
@@ -51,6 +52,12 @@ struct render_ctx {
     aa_sample *cache;
     long cache_columns;
     int cache_row; /* the picture row the cache holds, -1 none */
+
+    /* Rows rendered apart (render_row_top_samples): the top-line samples
+     * this row traced itself, when it traced that line afresh. */
+    int record_top, top_fresh;
+    render_line_sample *top_samples;
+    long top_count;
 };
 
 void camera_frame_init(camera_frame *frame, const camera *c, int width, int height);

@@ -8,7 +8,7 @@ root=${1:?usage: check_iso_headers.sh ROOT}
 cd "$root" || exit 2
 
 # The platform layer: POSIX and the display libraries are allowed here only.
-platform_files="src/platform/posix.c src/display/x11.c src/display/sdl.c"
+platform_files="src/platform/posix.c src/platform/posix_process.c src/display/x11.c src/display/sdl.c"
 # Optional libraries, each in the one file that wraps it.
 library_headers="src/image/png.c:png.h"
 
