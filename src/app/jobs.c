@@ -58,6 +58,9 @@ typedef struct worker_args {
     unsigned char *row, *bottom;
     long grid_columns;
     int width, first_row, row_end, block_rows;
+    int number;      /* in the order started */
+    int crash_after; /* the test hook: abort after sending this many rows; -1 never */
+    int rows_sent;
 } worker_args;
 
 static void send_error(platform_link *parent, const rl_error *err)
@@ -113,6 +116,8 @@ static int worker_render_block(worker_args *a, platform_link *parent, int block)
         render_stats_difference(&counts, &after, &before);
         if (send_row(a, parent, y, y + 1 == end, &counts) != 0)
             return -1;
+        if (++a->rows_sent == a->crash_after)
+            abort(); /* the test hook: a crash part-way through a block */
     }
     return 0;
 }
@@ -130,6 +135,8 @@ static int worker_main(void *user, platform_link *parent)
         int status = platform_link_read(parent, &block, sizeof block);
         if (status != 0)
             return status > 0 ? 0 : 3;
+        if (a->crash_after == 0)
+            abort(); /* the test hook: a crash before the first row */
         if (block < 0 || worker_render_block(a, parent, block) != 0)
             return 4;
     }
@@ -209,23 +216,31 @@ static int choose_block_rows(int rows, int processes)
     return k < 4 ? 4 : k > 16 ? 16 : k;
 }
 
-/* The test hook: RAYLAB_TEST_KILL_WORKER=K:M makes the parent kill worker K
- * (numbered from 0 in the order started; "all" for every one) with SIGKILL
- * once it has received M rows from it. Built only into test builds. */
-static void read_test_hook(jobs *j)
+/* The test hooks, built only into test builds (tests/cli/test_jobs_faults.sh):
+ * RAYLAB_TEST_KILL_WORKER=K:M makes the parent kill worker K (numbered
+ * from 0 in the order started; "all" for every one) with SIGKILL once it has
+ * received M rows from it; RAYLAB_TEST_CRASH_WORKER=K:M makes worker K
+ * abort right after sending its M-th row (0: on being dealt its first
+ * block). Each returns the worker number (-1 for all), or -2 when unset. */
+static int read_test_hook(const char *name, int *rows)
 {
-    j->kill_number = -2;
 #ifdef RAYLAB_TEST_HOOKS
-    {
-        const char *hook = getenv("RAYLAB_TEST_KILL_WORKER");
-        const char *colon = hook ? strchr(hook, ':') : NULL;
-        if (!colon)
-            return;
-        j->kill_number = strncmp(hook, "all:", 4) == 0 ? -1 : atoi(hook);
-        j->kill_after_rows = atoi(colon + 1);
-        fprintf(stderr, "raylab: warning: test hook: the parent kills worker %s after %d rows from it\n",
-                j->kill_number < 0 ? "all" : hook, j->kill_after_rows);
-    }
+    const char *hook = getenv(name);
+    const char *colon = hook ? strchr(hook, ':') : NULL;
+    int number;
+    if (!colon)
+        return -2;
+    number = strncmp(hook, "all:", 4) == 0 ? -1 : atoi(hook);
+    *rows = atoi(colon + 1);
+    if (number < 0)
+        fprintf(stderr, "raylab: warning: test hook %s: every worker, after %d rows\n", name, *rows);
+    else
+        fprintf(stderr, "raylab: warning: test hook %s: worker %d, after %d rows\n", name, number, *rows);
+    return number;
+#else
+    (void)name;
+    (void)rows;
+    return -2;
 #endif
 }
 
@@ -303,9 +318,11 @@ static void describe_start_failure(rl_error *err, int started, int wanted)
 
 static void start_processes(jobs *j, int processes, rl_error *err)
 {
-    int i;
+    int i, crash_rows = -1, crash = read_test_hook("RAYLAB_TEST_CRASH_WORKER", &crash_rows);
     for (i = 0; i < processes; i++) {
         platform_worker *p;
+        j->args.number = i;
+        j->args.crash_after = crash == -1 || crash == i ? crash_rows : -1;
         errno = 0;
         p = platform_worker_start(worker_main, &j->args, j->processes, j->live);
         if (!p) {
@@ -353,7 +370,7 @@ jobs *jobs_start(render_ctx *ctx, unsigned char *row, int width, int first_row, 
         free_jobs(j);
         return NULL;
     }
-    read_test_hook(j);
+    j->kill_number = read_test_hook("RAYLAB_TEST_KILL_WORKER", &j->kill_after_rows);
     return j;
 }
 

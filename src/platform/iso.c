@@ -137,7 +137,11 @@ static void on_interrupt(int signal_number)
         _Exit(EXIT_RAYLAB_INTERRUPTED);
 }
 
-void platform_interrupt_install(void) { signal(SIGINT, on_interrupt); }
+void platform_interrupt_install(void)
+{
+    signal(SIGINT, on_interrupt);
+    signal(SIGTERM, on_interrupt); /* stops a render as ctrl-c does */
+}
 
 int platform_interrupt_count(void) { return (int)interrupt_count; }
 

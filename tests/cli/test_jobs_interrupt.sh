@@ -1,0 +1,165 @@
+# Interrupting several tracer processes (-j3, docs/output.md): the output
+# keeps the rows finished from the top, as a valid file, and -c finishes it
+# byte for byte; with SIGINT (after exactly N rows, through the test hook,
+# and a real one), SIGTERM at two points and SIGHUP. Before the first row,
+# nothing is written; two SIGINTs leave an image (the earlier one or the
+# rows kept); a parent killed outright leaves no worker running.
+. "$(dirname "$0")/lib.sh"
+cd "$work"
+scene="$scenes/doc/4.10-lights.rl"
+# about a second's work at -j3 on two cores, a few milliseconds a row
+slow="$scene"
+big="-w200 -h150 -ar4 -at0"
+
+# After exactly N rows (the hook raises SIGINT in the parent as the N-th row
+# is written): N rows kept, whatever the workers had done beyond them.
+for f in tga iff; do
+  expect_status 0 "$RAYLAB" -i"$scene" -ofull.$f -w64 -h48 -ar2 --quiet -j1
+  to_ppm full.$f full.ppm || fail "$f: cannot read full.$f back"
+  for n in 1 20 47; do
+    rm -f part.$f
+    expect_status 130 "$RAYLAB" -i"$scene" -opart.$f -w64 -h48 -ar2 --quiet -j3 --interrupt-after=$n
+    expect_stderr "interrupted: kept $n of 48 rows in part.$f"
+    to_ppm part.$f part.ppm || { fail "$f: the -j3 file interrupted after $n rows is not readable"; continue; }
+    [ "$(sed -n 2p part.ppm)" = "64 $n" ] || fail "$f: -j3 interrupted file is $(sed -n 2p part.ppm), expected 64 $n"
+    ppm_pixels part.ppm >got.raw
+    ppm_pixels full.ppm | head -c $((64 * 3 * n)) >want.raw
+    cmp -s got.raw want.raw || fail "$f: the $n rows -j3 kept differ from the full render's first rows"
+    expect_status 0 "$RAYLAB" -i"$scene" -opart.$f -w64 -h48 -ar2 --quiet -j3 -c
+    cmp -s part.$f full.$f || fail "$f: -j3 resumed after $n rows, the file differs from an uninterrupted render"
+  done
+done
+
+# rows_done in the last stderr progress line of FILE
+rows_shown() {
+  tr '\r' '\n' 2>/dev/null <"$1" | sed -n 's/^row \([0-9]*\)\/.*/\1/p' | tail -1
+}
+
+# signal_at SIGNAL ROWS TAG: starts a -j3 render of the slow scene, sends
+# SIGNAL once the progress line shows at least ROWS rows, and checks the
+# outcome: a valid prefix that -c completes to the whole picture (or, if the
+# render was done before the signal came, the whole picture).
+want="$work/slow-full.tga"
+# shellcheck disable=SC2086
+"$RAYLAB" -i"$slow" -o"$want" $big --quiet -j1 || fail "cannot render the slow scene"
+signal_at() {
+  sig=$1 rows=$2 tag=$3
+  rm -f sig.tga sig.err
+  # shellcheck disable=SC2086
+  "$RAYLAB" -i"$slow" -osig.tga $big -j3 --progress 2>sig.err &
+  pid=$!
+  i=0
+  while :; do
+    shown=$(rows_shown sig.err)
+    [ -z "$shown" ] || [ "$shown" -lt "$rows" ] || break
+    kill -0 $pid 2>/dev/null || break
+    [ $i -lt 2400 ] || { fail "$tag: no progress to row $rows after two minutes"; break; }
+    sleep 0.05
+    i=$((i + 1))
+  done
+  kill -"$sig" $pid 2>/dev/null
+  wait $pid
+  status=$?
+  if [ "$status" = 0 ]; then
+    echo "note: $tag: the render was done before the signal came"
+    cmp -s sig.tga "$want" || fail "$tag: the render done before the signal differs from -j1's"
+    return
+  fi
+  case "$sig:$status" in
+    INT:130 | TERM:130 | TERM:143 | HUP:130 | HUP:129) ;;
+    *) fail "$tag: exit status $status" ;;
+  esac
+  kept=$(sed -n 's/.*interrupted: kept \([0-9]*\) of 150 rows in sig.tga.*/\1/p' sig.err)
+  [ -n "$kept" ] || { fail "$tag: no 'kept N of 150 rows' message: $(tail -c 300 sig.err)"; return; }
+  [ "$kept" -ge "$rows" ] || fail "$tag: kept $kept rows, fewer than the $rows shown before the signal"
+  to_ppm sig.tga sig.ppm || { fail "$tag: the interrupted file is not readable"; return; }
+  [ "$(sed -n 2p sig.ppm)" = "200 $kept" ] || fail "$tag: the interrupted file is $(sed -n 2p sig.ppm)"
+  # shellcheck disable=SC2086
+  "$RAYLAB" -i"$slow" -osig.tga $big --quiet -j3 -c || fail "$tag: -c failed"
+  cmp -s sig.tga "$want" || fail "$tag: -c after $kept rows differs from an uninterrupted render"
+}
+signal_at INT 1 "SIGINT"
+signal_at TERM 1 "SIGTERM early"
+signal_at TERM 75 "SIGTERM half-way"
+if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
+  signal_at HUP 10 "SIGHUP" # not a signal of ISO C
+fi
+
+# The processes rendering OUTPUT (workers are copies of the parent: the same
+# command line), from /proc.
+renderers() {
+  for d in /proc/[0-9]*; do
+    command=$(tr '\0' ' ' 2>/dev/null <"$d/cmdline")
+    case "$command" in *"-o$1 "*) echo "${d#/proc/}" ;; esac
+  done
+}
+
+# wait_gone OUTPUT TAG: every process rendering OUTPUT ends (they notice the
+# parent's pipe closed after the row they are tracing).
+wait_gone() {
+  i=0
+  while [ -n "$(renderers "$1")" ]; do
+    [ $i -lt 1200 ] || { fail "$2: workers still running a minute on: $(renderers "$1")"; return; }
+    sleep 0.05
+    i=$((i + 1))
+  done
+}
+
+# Two SIGINTs at once: the first stops the workers and keeps the rows
+# finished; if the second comes before that is done, it exits at once and
+# the earlier image stays. Either way the file is an image (the earlier or a
+# valid prefix), no temporary file stays and no worker goes on.
+printf 'earlier image\n' >keep.tga
+cp keep.tga keep.orig
+rm -f keep.err # (a stale one would say 'row 0' before this render has begun)
+"$RAYLAB" -i"$slow" -okeep.tga -w400 -h300 -ar4 -at0 -j3 --progress 2>keep.err &
+pid=$!
+i=0
+while ! grep -q 'row 0' keep.err 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+kill -INT $pid
+kill -INT $pid 2>/dev/null
+wait $pid
+status=$?
+[ "$status" = 130 ] || fail "two SIGINTs: exit status $status, expected 130"
+if ! cmp -s keep.tga keep.orig; then
+  to_ppm keep.tga keep.ppm || fail "two SIGINTs: keep.tga is neither the earlier image nor a readable one"
+  grep -q "interrupted: kept [1-9][0-9]* of 300 rows" keep.err || fail "two SIGINTs: a new keep.tga without 'kept N rows'"
+fi
+[ -d /proc/self ] && wait_gone keep.tga "two SIGINTs"
+if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
+  [ "$(ls -A | grep -c raylab-)" = 0 ] || fail "two SIGINTs left a temporary file: $(ls -A | grep raylab-)"
+fi
+
+# A SIGINT before any row is finished (a row of tests/cli/slow.rl at this
+# size takes minutes): nothing written, the earlier image kept, the busy
+# workers stopped at once.
+cp keep.orig keep.tga
+rm -f keep.err
+"$RAYLAB" -i"$RAYLAB_SOURCE_DIR/tests/cli/slow.rl" -okeep.tga -w400 -h300 -ar4 -at0 -j3 --progress 2>keep.err &
+pid=$!
+i=0
+while ! grep -q 'row 0' keep.err 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+kill -INT $pid
+wait $pid
+status=$?
+[ "$status" = 130 ] || fail "SIGINT before the first row: exit status $status, expected 130"
+grep -q "interrupted before the first row was finished; keep.tga was not written" keep.err ||
+  fail "SIGINT before the first row: $(tail -c 200 keep.err)"
+cmp -s keep.tga keep.orig || fail "SIGINT before the first row: the earlier image changed"
+[ -d /proc/self ] && wait_gone keep.tga "SIGINT before the first row"
+
+# The parent killed outright: its workers notice and exit.
+if [ -d /proc/self ] && [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
+  rm -f gone.err
+  "$RAYLAB" -i"$slow" -ogone.tga -w400 -h300 -ar4 -at0 -j3 --progress 2>gone.err &
+  pid=$!
+  i=0
+  while [ "$(renderers gone.tga | wc -l)" -lt 4 ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+  [ "$(renderers gone.tga | wc -l)" = 4 ] || fail "kill -9: expected the parent and 3 workers, have: $(renderers gone.tga)"
+  kill -KILL $pid
+  wait $pid 2>/dev/null
+  wait_gone gone.tga "kill -9 of the parent"
+  [ ! -e gone.tga ] || fail "kill -9: gone.tga was written"
+  rm -f .gone.tga.raylab-* # a parent killed outright cannot remove its temporary file
+fi
+finish
