@@ -2,6 +2,7 @@
 """RayLab's speed/accuracy benchmark (docs/performance.md). Not a test.
 
     tools/bench.py [--build DIR] [--out DIR] [--only aa,soft,recdepth,pov] [--write-docs]
+    tools/bench.py --jobs [--write-docs]       (the same as --only jobs)
 
 Renders the scenes of scenes/bench/ (and the 80 000-triangle mesh that
 tools/gen-mesh makes) and prints Markdown tables:
@@ -16,6 +17,11 @@ tools/gen-mesh makes) and prints Markdown tables:
             over POV-Ray's; and, at level 3 / threshold 0.3 against POV-Ray's
             method 2 (+AM2 +A0.3 +R4), rays per pixel and error of each
             against its own exhaustive reference
+  jobs      several tracer processes (-j): wall time and speed-up for 1, 2, 4
+            ... processes (up to the processors online) on each scene and on
+            the sphere grid at 800 x 600, level 2; POV-Ray beside it with
+            as many threads (+WTn); and the peak proportional set size (PSS)
+            of all the processes together on the mesh at 800 x 600, level 2
 
 CPU time is the user + system time of the whole process (parsing included),
 from getrusage of the child. --write-docs replaces the tables between the
@@ -30,6 +36,7 @@ import resource
 import shutil
 import subprocess
 import sys
+import time
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENES = ["spheres", "objects", "mesh", "soft", "aa"]
@@ -173,12 +180,16 @@ class Bench:
         return "\n".join(lines)
 
     # ---- POV-Ray ----
-    def pov_render(self, scene, tag, flags):
+    def pov_file(self, scene):
         pov = os.path.join(self.out, scene + ".pov")
         if not os.path.exists(pov):
             with open(pov, "w") as f:
                 subprocess.run([sys.executable, os.path.join(TOP, "tools", "rl2pov.py"), self.scene_paths[scene]],
                                stdout=f, check=True)
+        return pov
+
+    def pov_render(self, scene, tag, flags):
+        pov = self.pov_file(scene)
         image = os.path.join(self.out, "%s-pov-%s.ppm" % (scene, tag))
         command = ["povray", "+I" + pov, "+O" + image, "+W320", "+H240", "+FP", "-D", "+WT1",
                    "File_Gamma=1.0", "-V"] + flags
@@ -189,6 +200,10 @@ class Bench:
         match = re.search(r"Pixels:\s+(\d+)\s+Samples:\s+(\d+)", text)
         samples_per_pixel = (int(match.group(1)) + int(match.group(2))) / (320 * 240) if match else float("nan")
         return cpu, samples_per_pixel, image
+
+    # ---- several processes ----
+    def jobs(self):
+        return jobs_table(self)
 
     def pov(self):
         if not shutil.which("povray"):
@@ -220,6 +235,92 @@ class Bench:
         return "\n".join(lines)
 
 
+def wall_time(command, cwd=None, runs=3):
+    """The best of `runs` wall times of command, in seconds."""
+    best = float("inf")
+    for _ in range(runs):
+        start = time.monotonic()
+        done = subprocess.run(command, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        elapsed = time.monotonic() - start
+        if done.returncode != 0:
+            raise SystemExit("bench: %s failed:\n%s" % (" ".join(command), done.stderr.decode(errors="replace")))
+        best = min(best, elapsed)
+    return best
+
+
+def process_tree(pid):
+    """pid and its descendants, from /proc."""
+    found, todo = [], [pid]
+    while todo:
+        p = todo.pop()
+        found.append(p)
+        try:
+            with open("/proc/%d/task/%d/children" % (p, p)) as f:
+                todo += [int(c) for c in f.read().split()]
+        except OSError:
+            pass
+    return found
+
+
+def pss_kib(pid):
+    try:
+        with open("/proc/%d/smaps_rollup" % pid) as f:
+            for line in f:
+                if line.startswith("Pss:"):
+                    return int(line.split()[1])
+    except OSError:
+        pass
+    return 0
+
+
+def peak_pss(command):
+    """The largest sum of the proportional set sizes of command and its
+    children, sampled every 5 ms, in MiB."""
+    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    peak = 0
+    while child.poll() is None:
+        peak = max(peak, sum(pss_kib(p) for p in process_tree(child.pid)))
+        time.sleep(0.005)
+    if child.returncode != 0:
+        raise SystemExit("bench: %s failed" % " ".join(command))
+    return peak / 1024.0
+
+
+def jobs_table(bench):
+    online = os.cpu_count() or 1
+    counts = [n for n in (1, 2, 4, 8, 16, 32, 64) if n <= online] or [1]
+    have_pov = shutil.which("povray") is not None
+    lines = ["Processors online: %d; wall seconds, the best of three runs." % online, "",
+             "| scene | processes | wall s | speed-up | POV-Ray wall s (+WTn) | POV-Ray speed-up |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    # (label, scene, our flags, POV-Ray's), as in the POV-Ray comparison
+    cases = [(scene, scene, ["-ar3", "-at0.3"] if scene == "aa" else [],
+              ["+W320", "+H240"] + (["+AM2", "+A0.3", "+R4"] if scene == "aa" else ["-A"])) for scene in SCENES]
+    cases.append(("spheres 800 x 600 -ar2", "spheres", ["-w800", "-h600", "-ar2"],
+                  ["+W800", "+H600", "+AM2", "+A0.3", "+R2"]))
+    for label, scene, flags, pov_flags in cases:
+        ours, theirs = {}, {}
+        for n in counts:
+            command = [bench.raylab, "-i" + bench.scene_paths[scene], "-fnone", "--quiet", "-j%d" % n] + flags
+            ours[n] = wall_time(command)
+            if have_pov:
+                theirs[n] = wall_time(["povray", "+I" + bench.pov_file(scene), "-F", "-D", "+WT%d" % n,
+                                       "File_Gamma=1.0", "-V"] + pov_flags, cwd=bench.out)
+            lines.append("| %s | %d | %.3f | %.2f | %s | %s |" % (
+                label, n, ours[n], ours[1] / ours[n], "%.3f" % theirs[n] if have_pov else "-",
+                "%.2f" % (theirs[1] / theirs[n]) if have_pov else "-"))
+    memory = ["", "Peak proportional set size of all the processes together (parent and workers, from "
+                  "/proc/PID/smaps_rollup every 5 ms), the 80 000-triangle mesh at 800 x 600, level 2:", "",
+              "| processes | peak PSS MiB | against -j1 |", "| --- | --- | --- |"]
+    one = None
+    for n in sorted(set([1, 2, 4] + counts)):
+        mib = peak_pss([bench.raylab, "-i" + bench.scene_paths["mesh"], "-fnone", "--quiet", "-j%d" % n,
+                        "-w800", "-h600", "-ar2"])
+        one = one or mib
+        memory.append("| %d | %.1f | %.2f |" % (n, mib, mib / one))
+    return "\n".join(lines + memory)
+
+
 def write_docs(sections):
     path = os.path.join(TOP, "docs", "performance.md")
     text = open(path).read()
@@ -239,7 +340,10 @@ def main():
     parser.add_argument("--out", default=os.path.join(TOP, "build", "bench"))
     parser.add_argument("--only", default="aa,soft,recdepth,pov")
     parser.add_argument("--write-docs", action="store_true")
+    parser.add_argument("--jobs", action="store_true", help="the several-processes table only (--only jobs)")
     args = parser.parse_args()
+    if args.jobs:
+        args.only = "jobs"
     bench = Bench(args)
     sections = {}
     for name in args.only.split(","):

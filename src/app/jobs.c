@@ -206,14 +206,17 @@ static unsigned char *pixels_of(jobs *j, int y)
     return j->ring_pixels + (size_t)((y - j->args.first_row) % j->ring_rows) * row_bytes(j);
 }
 
-/* Rows a block: small enough that every worker gets about eight blocks and
- * the last to finish is not long alone, large enough that the grid lines
- * traced twice (one a block, at anti-aliasing levels 1 to 4) stay a small
- * part of the work (docs/performance.md). */
+/* Rows a block. A block's first row traces again the grid line it shares
+ * with the row above (at anti-aliasing levels 1 to 4): a part of the work
+ * that falls as 1/K. The last block to finish leaves the other workers idle
+ * for half a block on average: a part that grows as n K / rows. Their sum is
+ * least near K = sqrt(rows / n) (docs/performance.md has the figures). */
 static int choose_block_rows(int rows, int processes)
 {
-    int k = rows / (8 * processes);
-    return k < 4 ? 4 : k > 16 ? 16 : k;
+    long k = 1;
+    while ((k + 1) * (k + 1) * processes <= rows)
+        k++;
+    return k < 4 ? 4 : k > 32 ? 32 : (int)k;
 }
 
 /* The test hooks, built only into test builds (tests/cli/test_jobs_faults.sh):

@@ -85,6 +85,13 @@ if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
   signal_at HUP 10 "SIGHUP" # not a signal of ISO C
 fi
 
+# started FILE: waits (30 s at most) until the render shows its progress
+# line in FILE, which it does once its signal handlers are in place.
+started() {
+  i=0
+  while ! grep -q 'row 0' "$1" 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+}
+
 # The processes rendering OUTPUT (workers are copies of the parent: the same
 # command line), from /proc.
 renderers() {
@@ -114,8 +121,7 @@ cp keep.tga keep.orig
 rm -f keep.err # (a stale one would say 'row 0' before this render has begun)
 "$RAYLAB" -i"$slow" -okeep.tga -w400 -h300 -ar4 -at0 -j3 --progress 2>keep.err &
 pid=$!
-i=0
-while ! grep -q 'row 0' keep.err 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+started keep.err
 kill -INT $pid
 kill -INT $pid 2>/dev/null
 wait $pid
@@ -137,8 +143,7 @@ cp keep.orig keep.tga
 rm -f keep.err
 "$RAYLAB" -i"$RAYLAB_SOURCE_DIR/tests/cli/slow.rl" -okeep.tga -w400 -h300 -ar4 -at0 -j3 --progress 2>keep.err &
 pid=$!
-i=0
-while ! grep -q 'row 0' keep.err 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+started keep.err
 kill -INT $pid
 wait $pid
 status=$?
