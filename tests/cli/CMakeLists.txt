@@ -13,3 +13,8 @@ raylab_add_shell_test(cli.jobs_interrupt test_jobs_interrupt.sh)
 raylab_add_shell_test(cli.jobs_faults test_jobs_faults.sh)
 raylab_add_shell_test(cli.gnu_parallel test_gnu_parallel.sh)
 raylab_add_shell_test(cli.slurm_script test_slurm_script.sh)
+# Slow builds (the sanitizers, an emulator) run a representative part of
+# the byte-identity matrix and of the signals.
+if(RAYLAB_SANITIZE OR CMAKE_CROSSCOMPILING_EMULATOR)
+  set_property(TEST cli.jobs_identity cli.jobs_interrupt APPEND PROPERTY ENVIRONMENT RAYLAB_TEST_QUICK=1)
+endif()

@@ -88,9 +88,7 @@ expect_stderr "raylab: error: rows 2 to 47 are lost: every worker process has en
 cmp -s keep.tga keep.orig || fail "all workers crashed: the earlier file changed"
 [ "$(ls -A | grep -c raylab-)" = 0 ] || fail "all workers crashed: a temporary file is left: $(ls -A | grep raylab-)"
 if [ -d /proc/self ]; then
-  for d in /proc/[0-9]*; do
-    command=$(tr '\0' ' ' 2>/dev/null <"$d/cmdline")
-    case "$command" in *"-okeep.tga "*) fail "all workers crashed: process ${d#/proc/} still runs: $command" ;; esac
-  done
+  left=$(grep -lzx -e '-okeep\.tga' /proc/[0-9]*/cmdline 2>/dev/null)
+  [ -z "$left" ] || fail "all workers crashed: processes still run: $left"
 fi
 finish

@@ -2,12 +2,12 @@
 # processes, every golden scene at its golden settings renders the same
 # bytes; an anti-aliased level-3 render with soft light is the same file in
 # every format, with the same counts in its statistics, and so are a strip
-# (--rows) and a -c that finishes one. Under an emulator (the portability
-# builds) a few of the golden scenes stand for all.
+# (--rows) and a -c that finishes one. In a slow build (RAYLAB_TEST_QUICK:
+# the sanitizers, an emulator) a few of the golden scenes stand for all, at
+# 1 and 3 processes.
 . "$(dirname "$0")/lib.sh"
 list="$RAYLAB_SOURCE_DIR/tests/golden/list.txt"
-emulated=0
-case "$RAYLAB_TOOLS_DIR" in */emulated) emulated=1 ;; esac
+quick=${RAYLAB_TEST_QUICK:-0}
 
 # The statistics without what may differ: times, processes, the rays the
 # workers traced twice.
@@ -15,15 +15,17 @@ counts() {
   grep -v '"seconds"\|"cpu_seconds"\|"processes"\|"rays_traced_again"' "$1"
 }
 
+others="2 3 7"
+[ "$quick" = 0 ] || others=3
 cd "$RAYLAB_SOURCE_DIR/scenes"
 i=0
 grep -v '^#' "$list" | while read -r name scene flags; do
   [ -n "$name" ] || continue
   i=$((i + 1))
-  [ "$emulated" = 0 ] || [ "$i" -le 3 ] || [ "$name" = aa-level3 ] || [ "$name" = shade-soft ] || continue
+  [ "$quick" = 0 ] || [ "$i" -le 3 ] || [ "$name" = aa-level3 ] || [ "$name" = shade-soft ] || continue
   # shellcheck disable=SC2086
   "$RAYLAB" -i"$scene" -o"$work/$name-1.ppm" -fppm --quiet -j1 $flags || { echo "FAIL: $name -j1 failed"; continue; }
-  for n in 2 3 7; do
+  for n in $others; do
     # shellcheck disable=SC2086
     "$RAYLAB" -i"$scene" -o"$work/$name-$n.ppm" -fppm --quiet -j$n $flags || echo "FAIL: $name -j$n failed"
     cmp -s "$work/$name-1.ppm" "$work/$name-$n.ppm" || echo "FAIL: $name: -j$n differs from -j1"
@@ -42,7 +44,7 @@ flags="-w64 -h48 -ar3 -aj0.3 --quiet"
 formats="iff tga ppm"
 "$RAYLAB" -i"$scene" -opng-probe.png -fpng -w2 -h2 --quiet -j1 >/dev/null 2>&1 && formats="$formats png"
 processes="1 2 3 7"
-[ "$emulated" = 0 ] || processes="1 3"
+[ "$quick" = 0 ] || processes="1 3"
 for f in $formats; do
   for n in $processes; do
     # shellcheck disable=SC2086

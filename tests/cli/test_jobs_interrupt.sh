@@ -7,9 +7,14 @@
 . "$(dirname "$0")/lib.sh"
 cd "$work"
 scene="$scenes/doc/4.10-lights.rl"
-# about a second's work at -j3 on two cores, a few milliseconds a row
+# about a second's work at -j3 on two cores, a few milliseconds a row; in a
+# slow build (RAYLAB_TEST_QUICK: the sanitizers, an emulator) a quarter of
+# it, and SIGTERM at one point
 slow="$scene"
-big="-w200 -h150 -ar4 -at0"
+width=200 height=150
+quick=${RAYLAB_TEST_QUICK:-0}
+[ "$quick" = 0 ] || width=100 height=76
+big="-w$width -h$height -ar4 -at0"
 
 # After exactly N rows (the hook raises SIGINT in the parent as the N-th row
 # is written): N rows kept, whatever the workers had done beyond them.
@@ -69,18 +74,18 @@ signal_at() {
     INT:130 | TERM:130 | TERM:143 | HUP:130 | HUP:129) ;;
     *) fail "$tag: exit status $status" ;;
   esac
-  kept=$(sed -n 's/.*interrupted: kept \([0-9]*\) of 150 rows in sig.tga.*/\1/p' sig.err)
-  [ -n "$kept" ] || { fail "$tag: no 'kept N of 150 rows' message: $(tail -c 300 sig.err)"; return; }
+  kept=$(sed -n "s/.*interrupted: kept \\([0-9]*\\) of $height rows in sig.tga.*/\\1/p" sig.err)
+  [ -n "$kept" ] || { fail "$tag: no 'kept N of $height rows' message: $(tail -c 300 sig.err)"; return; }
   [ "$kept" -ge "$rows" ] || fail "$tag: kept $kept rows, fewer than the $rows shown before the signal"
   to_ppm sig.tga sig.ppm || { fail "$tag: the interrupted file is not readable"; return; }
-  [ "$(sed -n 2p sig.ppm)" = "200 $kept" ] || fail "$tag: the interrupted file is $(sed -n 2p sig.ppm)"
+  [ "$(sed -n 2p sig.ppm)" = "$width $kept" ] || fail "$tag: the interrupted file is $(sed -n 2p sig.ppm)"
   # shellcheck disable=SC2086
   "$RAYLAB" -i"$slow" -osig.tga $big --quiet -j3 -c || fail "$tag: -c failed"
   cmp -s sig.tga "$want" || fail "$tag: -c after $kept rows differs from an uninterrupted render"
 }
 signal_at INT 1 "SIGINT"
 signal_at TERM 1 "SIGTERM early"
-signal_at TERM 75 "SIGTERM half-way"
+[ "$quick" != 0 ] || signal_at TERM $((height / 2)) "SIGTERM half-way"
 if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
   signal_at HUP 10 "SIGHUP" # not a signal of ISO C
 fi
@@ -95,10 +100,10 @@ started() {
 # The processes rendering OUTPUT (workers are copies of the parent: the same
 # command line), from /proc.
 renderers() {
-  for d in /proc/[0-9]*; do
-    command=$(tr '\0' ' ' 2>/dev/null <"$d/cmdline")
-    case "$command" in *"-o$1 "*) echo "${d#/proc/}" ;; esac
-  done
+  # one argument a "line" (-z), the whole of it (-x); the dots escaped, so
+  # that grep's own command line does not match
+  grep -lzx -e "-o$(printf '%s' "$1" | sed 's/\./\\./g')" /proc/[0-9]*/cmdline 2>/dev/null |
+    sed 's|^/proc/\([0-9]*\)/cmdline$|\1|'
 }
 
 # wait_gone OUTPUT TAG: every process rendering OUTPUT ends (they notice the

@@ -3,6 +3,7 @@
 #include <check.h>
 #include <signal.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "platform/platform.h"
@@ -115,7 +116,13 @@ START_TEST(test_killed_worker_ends_its_stream)
         continue; /* until it is gone, however long that takes */
     ck_assert_int_eq(ready, 1);
     ck_assert_int_eq(platform_link_read(platform_worker_link(w), &n, sizeof n), 1);
-    /* writing to it fails instead of killing the parent (SIGPIPE) */
+    /* Once it is gone (not yet reaped: its pipes may close a moment after
+     * the first), writing to it fails instead of killing the parent with
+     * SIGPIPE. */
+    {
+        siginfo_t info;
+        ck_assert_int_eq(waitid(P_PID, (id_t)pid, &info, WEXITED | WNOWAIT), 0);
+    }
     n = 1;
     ck_assert_int_eq(platform_link_write(platform_worker_link(w), &n, sizeof n), -1);
     ck_assert_int_eq(platform_worker_reap(w, how, sizeof how), 1);
