@@ -49,7 +49,9 @@ for f in $formats; do
   for n in $processes; do
     # shellcheck disable=SC2086
     expect_status 0 "$RAYLAB" -i"$scene" -oaa-$n.$f $flags -j$n --stats=aa-$n.json
-    grep -q "\"processes\": $n," aa-$n.json || fail "$f -j$n: the statistics say $(grep processes aa-$n.json)"
+    used=$n
+    [ "${RAYLAB_PLATFORM:-posix}" != iso ] || used=1 # ISO C starts no process
+    grep -q "\"processes\": $used," aa-$n.json || fail "$f -j$n: the statistics say $(grep processes aa-$n.json)"
     cmp -s aa-1.$f aa-$n.$f || fail "$f: -j$n differs from -j1"
     counts aa-1.json >want.txt
     counts aa-$n.json >got.txt
@@ -59,7 +61,9 @@ done
 # The workers traced some rays twice where their blocks meet; one process
 # traced none twice, and the ray counts above did not include them.
 grep -q '"rays_traced_again": 0$' aa-1.json || fail "-j1 traced rays twice: $(grep again aa-1.json)"
-grep -q '"rays_traced_again": [1-9]' aa-3.json || fail "-j3 traced no ray twice: $(grep again aa-3.json)"
+if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
+  grep -q '"rays_traced_again": [1-9]' aa-3.json || fail "-j3 traced no ray twice: $(grep again aa-3.json)"
+fi
 
 # A strip, and -c finishing a strip interrupted after 9 rows.
 for n in $processes; do

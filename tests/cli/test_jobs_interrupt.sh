@@ -144,19 +144,21 @@ fi
 # A SIGINT before any row is finished (a row of tests/cli/slow.rl at this
 # size takes minutes): nothing written, the earlier image kept, the busy
 # workers stopped at once.
-cp keep.orig keep.tga
-rm -f keep.err
-"$RAYLAB" -i"$RAYLAB_SOURCE_DIR/tests/cli/slow.rl" -okeep.tga -w400 -h300 -ar4 -at0 -j3 --progress 2>keep.err &
-pid=$!
-started keep.err
-kill -INT $pid
-wait $pid
-status=$?
-[ "$status" = 130 ] || fail "SIGINT before the first row: exit status $status, expected 130"
-grep -q "interrupted before the first row was finished; keep.tga was not written" keep.err ||
-  fail "SIGINT before the first row: $(tail -c 200 keep.err)"
-cmp -s keep.tga keep.orig || fail "SIGINT before the first row: the earlier image changed"
-[ -d /proc/self ] && wait_gone keep.tga "SIGINT before the first row"
+if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then # (one process finishes its row first)
+  cp keep.orig keep.tga
+  rm -f keep.err
+  "$RAYLAB" -i"$RAYLAB_SOURCE_DIR/tests/cli/slow.rl" -okeep.tga -w400 -h300 -ar4 -at0 -j3 --progress 2>keep.err &
+  pid=$!
+  started keep.err
+  kill -INT $pid
+  wait $pid
+  status=$?
+  [ "$status" = 130 ] || fail "SIGINT before the first row: exit status $status, expected 130"
+  grep -q "interrupted before the first row was finished; keep.tga was not written" keep.err ||
+    fail "SIGINT before the first row: $(tail -c 200 keep.err)"
+  cmp -s keep.tga keep.orig || fail "SIGINT before the first row: the earlier image changed"
+  [ -d /proc/self ] && wait_gone keep.tga "SIGINT before the first row"
+fi
 
 # The parent killed outright: its workers notice and exit.
 if [ -d /proc/self ] && [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
