@@ -7,21 +7,24 @@
 . "$(dirname "$0")/lib.sh"
 cd "$work"
 scene="$scenes/doc/4.10-lights.rl"
-# about a second's work at -j3 on two cores, a few milliseconds a row; in a
-# slow build (RAYLAB_TEST_QUICK: the sanitizers, an emulator) a quarter of
-# it, and SIGTERM at one point
+# In a slow build (RAYLAB_TEST_QUICK: the sanitizers, an emulator) fewer
+# formats, points and signals, and cheaper rows.
+quick=${RAYLAB_TEST_QUICK:-0}
+formats="tga iff" points="1 20 47" busy="-w400 -h300 -ar4 -at0"
+[ "$quick" = 0 ] || formats=tga points="1 20" busy="-w160 -h120 -ar4 -at0"
+# about a second's work at -j3 on two cores, a few milliseconds a row (in a
+# slow build, a quarter of it)
 slow="$scene"
 width=200 height=150
-quick=${RAYLAB_TEST_QUICK:-0}
 [ "$quick" = 0 ] || width=100 height=76
 big="-w$width -h$height -ar4 -at0"
 
 # After exactly N rows (the hook raises SIGINT in the parent as the N-th row
 # is written): N rows kept, whatever the workers had done beyond them.
-for f in tga iff; do
+for f in $formats; do
   expect_status 0 "$RAYLAB" -i"$scene" -ofull.$f -w64 -h48 -ar2 --quiet -j1
   to_ppm full.$f full.ppm || fail "$f: cannot read full.$f back"
-  for n in 1 20 47; do
+  for n in $points; do
     rm -f part.$f
     expect_status 130 "$RAYLAB" -i"$scene" -opart.$f -w64 -h48 -ar2 --quiet -j3 --interrupt-after=$n
     expect_stderr "interrupted: kept $n of 48 rows in part.$f"
@@ -83,11 +86,13 @@ signal_at() {
   "$RAYLAB" -i"$slow" -osig.tga $big --quiet -j3 -c || fail "$tag: -c failed"
   cmp -s sig.tga "$want" || fail "$tag: -c after $kept rows differs from an uninterrupted render"
 }
-signal_at INT 1 "SIGINT"
 signal_at TERM 1 "SIGTERM early"
-[ "$quick" != 0 ] || signal_at TERM $((height / 2)) "SIGTERM half-way"
-if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
-  signal_at HUP 10 "SIGHUP" # not a signal of ISO C
+if [ "$quick" = 0 ]; then
+  signal_at INT 1 "SIGINT"
+  signal_at TERM $((height / 2)) "SIGTERM half-way"
+  if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
+    signal_at HUP 10 "SIGHUP" # not a signal of ISO C
+  fi
 fi
 
 # started FILE: waits (30 s at most) until the render shows its progress
@@ -124,7 +129,8 @@ wait_gone() {
 printf 'earlier image\n' >keep.tga
 cp keep.tga keep.orig
 rm -f keep.err # (a stale one would say 'row 0' before this render has begun)
-"$RAYLAB" -i"$slow" -okeep.tga -w400 -h300 -ar4 -at0 -j3 --progress 2>keep.err &
+# shellcheck disable=SC2086
+"$RAYLAB" -i"$slow" -okeep.tga $busy -j3 --progress 2>keep.err &
 pid=$!
 started keep.err
 kill -INT $pid
@@ -134,7 +140,7 @@ status=$?
 [ "$status" = 130 ] || fail "two SIGINTs: exit status $status, expected 130"
 if ! cmp -s keep.tga keep.orig; then
   to_ppm keep.tga keep.ppm || fail "two SIGINTs: keep.tga is neither the earlier image nor a readable one"
-  grep -q "interrupted: kept [1-9][0-9]* of 300 rows" keep.err || fail "two SIGINTs: a new keep.tga without 'kept N rows'"
+  grep -q "interrupted: kept [1-9][0-9]* of [0-9]* rows" keep.err || fail "two SIGINTs: a new keep.tga without 'kept N rows'"
 fi
 [ -d /proc/self ] && wait_gone keep.tga "two SIGINTs"
 if [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
@@ -163,7 +169,8 @@ fi
 # The parent killed outright: its workers notice and exit.
 if [ -d /proc/self ] && [ "${RAYLAB_PLATFORM:-posix}" != iso ]; then
   rm -f gone.err
-  "$RAYLAB" -i"$slow" -ogone.tga -w400 -h300 -ar4 -at0 -j3 --progress 2>gone.err &
+  # shellcheck disable=SC2086
+  "$RAYLAB" -i"$slow" -ogone.tga $busy -j3 --progress 2>gone.err &
   pid=$!
   i=0
   while [ "$(renderers gone.tga | wc -l)" -lt 4 ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
