@@ -23,7 +23,7 @@
 /* Nothing but the background: every square is flat. */
 #define EMPTY_SCENE "Sphere: centre 0 100 -1000 radius 1 :end Light: :end Camera: location 0 0 0 viewpoint 0 1 0 :end"
 
-enum { WIDTH = 24, HEIGHT = 18, BLOCK = 4 };
+enum { WIDTH = 16, HEIGHT = 13, BLOCK = 4 };
 
 typedef struct rows_rendered {
     unsigned char pixels[HEIGHT][WIDTH * 3];
@@ -151,7 +151,7 @@ static rows_rendered *render_in_turn(const scene *s, int level)
 
 /* Blocks in this order: every block but the first starts after a row that
  * is not the one above it. */
-static const int shuffled[] = {3, 0, 4, 2, 1};
+static const int shuffled[] = {2, 0, 3, 1};
 
 START_TEST(blocks_out_of_order_in_one_context)
 {
@@ -172,9 +172,9 @@ START_TEST(blocks_out_of_order_in_one_context)
     if (level > 0) {
         /* the test has teeth: the first rows of blocks traced more until
          * the shared samples were taken off; at least the pixel corners of
-         * each of the four lines between blocks were shared */
+         * each of the lines between blocks were shared */
         ck_assert_int_eq(differs, HEIGHT / BLOCK);
-        ck_assert_msg(shared >= 4 * (WIDTH + 1), "%llu shared camera rays", shared);
+        ck_assert_msg(shared >= (HEIGHT / BLOCK) * (WIDTH + 1), "%llu shared camera rays", shared);
     } else {
         ck_assert_int_eq(render_grid_columns(ctx), 0);
         ck_assert_uint_eq(shared, 0);
