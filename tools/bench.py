@@ -309,6 +309,10 @@ def jobs_table(bench):
             lines.append("| %s | %d | %.3f | %.2f | %s | %s |" % (
                 label, n, ours[n], ours[1] / ours[n], "%.3f" % theirs[n] if have_pov else "-",
                 "%.2f" % (theirs[1] / theirs[n]) if have_pov else "-"))
+        bench.jobs_rows = [(n, ours[n], ours[1] / ours[n]) for n in counts]  # the last case: the figure's
+    lines += ["", "![Speed-up of the sphere grid at 800 x 600, level 2, against the number of processes]"
+                  "(img/bench-jobs.svg)"]
+    bench.jobs_subtitle = "scenes/bench/spheres.rl, 800 x 600, -ar2; %d processors online" % online
     memory = ["", "Peak proportional set size of all the processes together (parent and workers, from "
                   "/proc/PID/smaps_rollup every 5 ms), the 80 000-triangle mesh at 800 x 600, level 2:", "",
               "| processes | peak PSS MiB | against -j1 |", "| --- | --- | --- |"]
@@ -321,7 +325,7 @@ def jobs_table(bench):
     return "\n".join(lines + memory)
 
 
-def write_docs(sections):
+def write_docs(sections, bench):
     path = os.path.join(TOP, "docs", "performance.md")
     text = open(path).read()
     for name, table in sections.items():
@@ -332,6 +336,13 @@ def write_docs(sections):
             text = head + begin + "\n" + table + "\n" + end + tail
     with open(path, "w") as f:
         f.write(text)
+    # The figures are drawn from the tables just written (tools/perfplots.py).
+    import perfplots
+    svgs = perfplots.write_plots(text, os.path.join(TOP, "docs", "img"))
+    if "jobs" in sections:
+        svgs.append(perfplots.write_jobs_plot(bench.jobs_rows, os.path.join(TOP, "docs", "img"), bench.jobs_subtitle))
+    for svg in svgs:
+        print("bench: wrote %s" % os.path.relpath(svg, TOP))
 
 
 def main():
@@ -351,7 +362,7 @@ def main():
         sections[name] = table
         print("## %s\n\n%s\n" % (name, table), flush=True)
     if args.write_docs:
-        write_docs(sections)
+        write_docs(sections, bench)
 
 
 if __name__ == "__main__":

@@ -36,7 +36,7 @@
 #define JOBS_WINDOW_BYTES (64L * 1024 * 1024)
 #define JOBS_ERROR_MAX 1024
 
-enum { MESSAGE_ROW = 1, MESSAGE_ERROR = 2 };
+enum { MESSAGE_ROW = 1, MESSAGE_ERROR = 2, MESSAGE_PIXELS = 3 };
 
 /* What a worker sends before each row's bytes, or an error's text. Parent
  * and worker are the same program on the same machine: the layout is the
@@ -46,7 +46,7 @@ enum { MESSAGE_ROW = 1, MESSAGE_ERROR = 2 };
 typedef struct row_message {
     int kind;
     int y;              /* the row; for an error, the length of its text */
-    long top_count;     /* render_row_top_samples */
+    long top_count;     /* render_row_top_samples; for pixels, those done */
     long bottom_bytes;  /* render_row_bottom_traced, or 0 */
     render_stats stats; /* the row's counts, as this worker traced it */
 } row_message;
@@ -61,6 +61,11 @@ typedef struct worker_args {
     int number;      /* in the order started */
     int crash_after; /* the test hook: abort after sending this many rows; -1 never */
     int rows_sent;
+    /* Pixels of the row being traced, sent every pixel_interval seconds
+     * (< 0: never); the clock is read every `stride` pixels. */
+    double pixel_interval, last_report, last_checked;
+    int stride, countdown;
+    platform_link *parent;
 } worker_args;
 
 static void send_error(platform_link *parent, const rl_error *err)
@@ -122,13 +127,48 @@ static int worker_render_block(worker_args *a, platform_link *parent, int block)
     return 0;
 }
 
+/* The render's pixel hook in a worker: what the parent's progress line
+ * shows within a slow row. As progress_pixel does, the clock is read every
+ * pixel when pixels are slow and every 8th when they are fast; a lost
+ * report is no loss (the row's own message is what counts). */
+static void worker_pixel(void *user, int y, int x)
+{
+    worker_args *a = user;
+    row_message m;
+    double now;
+    if (--a->countdown > 0)
+        return;
+    now = platform_seconds();
+    if (a->pixel_interval > 0.0 && now - a->last_checked < 0.001 && a->stride < 8)
+        a->stride *= 2;
+    else if (now - a->last_checked > 0.01 && a->stride > 1)
+        a->stride /= 2;
+    a->countdown = a->stride;
+    a->last_checked = now;
+    if (now - a->last_report < a->pixel_interval)
+        return;
+    a->last_report = now;
+    memset(&m, 0, sizeof m);
+    m.kind = MESSAGE_PIXELS;
+    m.y = y;
+    m.top_count = x + 1;
+    (void)platform_link_write(a->parent, &m, sizeof m);
+}
+
 /* Renders each block the parent deals (its number, an int) until the
  * parent closes the stream. */
 static int worker_main(void *user, platform_link *parent)
 {
     worker_args *a = user;
     int block;
+    /* A worker leaves the signals to the parent (process.h); were one to
+     * reach it anyway, it would say nothing. */
+    platform_interrupt_set_notice(0);
     render_ctx_record_top_lines(a->ctx);
+    render_ctx_set_pixel_hook(a->ctx, a->pixel_interval >= 0.0 ? worker_pixel : NULL, a);
+    a->parent = parent;
+    a->stride = a->countdown = 1;
+    a->last_report = a->last_checked = platform_seconds();
     if (a->grid_columns > 0 && !(a->bottom = malloc((size_t)a->grid_columns)))
         return 5;
     for (;;) {
@@ -185,6 +225,8 @@ struct jobs {
     render_stats stats, traced_again;
 
     int kill_number, kill_after_rows; /* the test hook (RAYLAB_TEST_KILL_WORKER) */
+    jobs_pixel_sink pixels;
+    void *pixels_user;
 };
 
 static int block_first_row(const jobs *j, int block) { return j->args.first_row + block * j->args.block_rows; }
@@ -342,7 +384,7 @@ static void start_processes(jobs *j, int processes, rl_error *err)
 }
 
 jobs *jobs_start(render_ctx *ctx, unsigned char *row, int width, int first_row, int row_end, int block_rows,
-                 int processes, rl_error *err)
+                 int processes, double pixel_interval, rl_error *err)
 {
     jobs *j = calloc(1, sizeof *j);
     err->message[0] = '\0';
@@ -357,6 +399,7 @@ jobs *jobs_start(render_ctx *ctx, unsigned char *row, int width, int first_row, 
     j->args.first_row = first_row;
     j->args.row_end = row_end;
     j->args.block_rows = block_rows > 0 ? block_rows : choose_block_rows(row_end - first_row, processes);
+    j->args.pixel_interval = pixel_interval;
     j->block_count = (int)(((long)row_end - first_row + j->args.block_rows - 1) / j->args.block_rows);
     j->next_row = first_row;
     if (processes > j->block_count)
@@ -524,6 +567,12 @@ static int receive(jobs *j, int i, rl_error *err)
         return worker_ended(j, i, err);
     if (m.kind == MESSAGE_ERROR)
         return worker_failed(w, &m, (char *)j->discard, err);
+    if (m.kind == MESSAGE_PIXELS) {
+        /* only the row the progress line waits for */
+        if (j->pixels && m.y == j->next_row && m.top_count > 0 && m.top_count <= j->args.width)
+            j->pixels(j->pixels_user, m.y, (int)m.top_count - 1);
+        return 0;
+    }
     if (m.kind != MESSAGE_ROW || w->block < 0 || m.y < block_first_row(j, w->block) ||
         m.y >= block_end_row(j, w->block) || m.top_count < 0 || m.top_count > j->args.grid_columns ||
         (m.bottom_bytes != 0 && m.bottom_bytes != j->args.grid_columns))
@@ -592,8 +641,10 @@ static int hand_on_rows(jobs *j, jobs_row_sink sink, void *user, rl_error *err)
     return 0;
 }
 
-int jobs_run(jobs *j, jobs_row_sink sink, void *user, rl_error *err)
+int jobs_run(jobs *j, jobs_row_sink sink, jobs_pixel_sink pixels, void *user, void *pixels_user, rl_error *err)
 {
+    j->pixels = pixels;
+    j->pixels_user = pixels_user;
     deal_blocks(j);
     while (j->next_row < j->args.row_end && !platform_interrupt_count()) {
         int i, ready = platform_workers_wait(j->processes, j->live, JOBS_WAIT_MS, j->ready);

@@ -1,5 +1,6 @@
 /* Worker processes on POSIX.1-2008 systems (process.h): fork after the
- * scene is prepared, two pipes a worker, poll to wait on all of them. */
+ * scene is prepared, a connected pair of sockets a worker (a two-way pipe
+ * that can be written without SIGPIPE), poll to wait on all of them. */
 #define _POSIX_C_SOURCE 200809L
 
 #include "platform/process.h"
@@ -12,17 +13,27 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+/* Writing to a side that is gone fails with EPIPE instead of raising
+ * SIGPIPE, which would end the parent (whose SIGPIPE is the output's:
+ * docs/output.md) or a worker before it could exit on its own. */
+#ifndef MSG_NOSIGNAL
+#define MSG_NOSIGNAL 0 /* (then SIGPIPE is ignored instead: platform_worker_start) */
+#define RAYLAB_IGNORE_SIGPIPE 1
+#endif
+
 struct platform_link {
-    int read_fd, write_fd; /* -1 once closed */
+    int fd;        /* one end of the socket pair; -1 once closed */
+    int can_write; /* 0 once this side has hung up */
 };
 
 struct platform_worker {
     pid_t pid;
-    platform_link link; /* the parent's ends */
+    platform_link link; /* the parent's end */
 };
 
 int platform_processor_count(void)
@@ -48,7 +59,7 @@ int platform_link_read(platform_link *link, void *data, size_t size)
 {
     unsigned char *p = data;
     while (size > 0) {
-        ssize_t n = link->read_fd < 0 ? 0 : read(link->read_fd, p, size);
+        ssize_t n = link->fd < 0 ? 0 : read(link->fd, p, size);
         if (n < 0 && errno == EINTR)
             continue;
         if (n < 0)
@@ -65,7 +76,7 @@ int platform_link_write(platform_link *link, const void *data, size_t size)
 {
     const unsigned char *p = data;
     while (size > 0) {
-        ssize_t n = link->write_fd < 0 ? -1 : write(link->write_fd, p, size);
+        ssize_t n = link->fd < 0 || !link->can_write ? -1 : send(link->fd, p, size, MSG_NOSIGNAL);
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0)
@@ -92,28 +103,24 @@ static void set_signal(int signal_number, void (*handler)(int))
     sigaction(signal_number, &action, NULL);
 }
 
-/* In the new process: keep only its own ends of its own pipes, leave the
- * stopping signals to the parent, die quietly on a write to a parent that
- * is gone, run, and leave without touching the parent's stdio buffers or
- * exit handlers (_exit). */
+/* In the new process: keep only its own end of its own sockets, leave the
+ * stopping signals to the parent, run, and leave without touching the
+ * parent's stdio buffers or exit handlers (_exit). A write to a parent
+ * that is gone fails, and the body returns. */
 static void run_worker(platform_worker_body body, void *user, platform_worker *const *others, int other_count,
-                       int to_worker[2], int from_worker[2], const sigset_t *mask)
+                       int pair[2], const sigset_t *mask)
 {
     platform_link link;
     int i, status;
-    for (i = 0; i < other_count; i++) {
-        close_fd(&others[i]->link.read_fd);
-        close_fd(&others[i]->link.write_fd);
-    }
-    close(to_worker[1]);
-    close(from_worker[0]);
+    for (i = 0; i < other_count; i++)
+        close_fd(&others[i]->link.fd);
+    close(pair[0]);
     set_signal(SIGINT, SIG_IGN);
     set_signal(SIGTERM, SIG_IGN);
     set_signal(SIGHUP, SIG_IGN);
-    set_signal(SIGPIPE, SIG_DFL);
     sigprocmask(SIG_SETMASK, mask, NULL);
-    link.read_fd = to_worker[0];
-    link.write_fd = from_worker[1];
+    link.fd = pair[1];
+    link.can_write = 1;
     status = body(user, &link);
     _exit(status);
 }
@@ -122,25 +129,19 @@ platform_worker *platform_worker_start(platform_worker_body body, void *user, pl
                                        int other_count)
 {
     platform_worker *w = malloc(sizeof *w);
-    int to_worker[2], from_worker[2], saved;
+    int pair[2], saved;
     sigset_t stopping, before;
     if (!w)
         return NULL;
-    if (pipe(to_worker) != 0) {
-        free(w);
-        return NULL;
-    }
-    if (pipe(from_worker) != 0) {
+    if (socketpair(AF_UNIX, SOCK_STREAM, 0, pair) != 0) {
         saved = errno;
-        close(to_worker[0]);
-        close(to_worker[1]);
         free(w);
         errno = saved;
         return NULL;
     }
-    /* A command written to a worker that has died must fail as a write,
-     * not kill the parent. */
+#ifdef RAYLAB_IGNORE_SIGPIPE
     set_signal(SIGPIPE, SIG_IGN);
+#endif
     /* Nothing buffered may be written twice (the worker never flushes, but
      * a stream flushed here is one less surprise). */
     fflush(NULL);
@@ -154,20 +155,18 @@ platform_worker *platform_worker_start(platform_worker_body body, void *user, pl
     sigprocmask(SIG_BLOCK, &stopping, &before);
     w->pid = fork();
     if (w->pid == 0)
-        run_worker(body, user, others, other_count, to_worker, from_worker, &before);
+        run_worker(body, user, others, other_count, pair, &before);
     saved = errno;
     sigprocmask(SIG_SETMASK, &before, NULL);
-    close(to_worker[0]);
-    close(from_worker[1]);
+    close(pair[1]);
     if (w->pid < 0) {
-        close(to_worker[1]);
-        close(from_worker[0]);
+        close(pair[0]);
         free(w);
         errno = saved;
         return NULL;
     }
-    w->link.read_fd = from_worker[0];
-    w->link.write_fd = to_worker[1];
+    w->link.fd = pair[0];
+    w->link.can_write = 1;
     return w;
 }
 
@@ -183,7 +182,7 @@ int platform_workers_wait(platform_worker *const *workers, int count, int timeou
     if (!fds)
         return -1;
     for (i = 0; i < count; i++) {
-        fds[i].fd = workers[i]->link.read_fd;
+        fds[i].fd = workers[i]->link.fd;
         fds[i].events = POLLIN;
         fds[i].revents = 0;
         ready[i] = 0;
@@ -202,7 +201,13 @@ int platform_workers_wait(platform_worker *const *workers, int count, int timeou
     return n < 0 ? -1 : found;
 }
 
-void platform_worker_hang_up(platform_worker *worker) { close_fd(&worker->link.write_fd); }
+/* Only this direction: what the worker sent can still be read. */
+void platform_worker_hang_up(platform_worker *worker)
+{
+    if (worker->link.fd >= 0 && worker->link.can_write)
+        shutdown(worker->link.fd, SHUT_WR);
+    worker->link.can_write = 0;
+}
 
 void platform_worker_kill(platform_worker *worker) { kill(worker->pid, SIGKILL); }
 
@@ -210,8 +215,7 @@ int platform_worker_reap(platform_worker *worker, char *how, size_t size)
 {
     int status = 0, result = 1;
     pid_t done;
-    close_fd(&worker->link.write_fd);
-    close_fd(&worker->link.read_fd);
+    close_fd(&worker->link.fd);
     do
         done = waitpid(worker->pid, &status, 0);
     while (done < 0 && errno == EINTR);

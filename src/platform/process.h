@@ -1,7 +1,7 @@
 /* Worker processes for rendering with several tracer processes
  * (docs/output.md, "Several processes"): the part of the platform layer
  * (platform.h) that starts copies of the program and talks to them through
- * pipes. posix_process.c implements it with fork, pipe and poll;
+ * two-way pipes. posix_process.c implements it with fork, socketpair and poll;
  * iso_process.c, for plain ISO C99, reports one processor and starts none.
  *
  * A worker is a copy of the parent made at the moment it starts: whatever
@@ -30,7 +30,8 @@ typedef struct platform_link platform_link;
 /* Reads exactly `size` bytes: 0; 1 at the end of the stream (the other
  * side is gone, even after part of the bytes); -1 on an error. */
 int platform_link_read(platform_link *link, void *data, size_t size);
-/* Writes all `size` bytes: 0, or -1 when the other side is gone. */
+/* Writes all `size` bytes: 0, or -1 when the other side is gone (never a
+ * SIGPIPE). */
 int platform_link_write(platform_link *link, const void *data, size_t size);
 
 typedef struct platform_worker platform_worker;
@@ -40,7 +41,7 @@ typedef int (*platform_worker_body)(void *user, platform_link *parent);
 
 /* Starts a worker that runs body(user, its end of the link). `others` are
  * the workers started before it and not yet reaped: the new one closes its
- * copies of their pipes, so that each worker sees the end of its own stream
+ * copies of their streams, so that each worker sees the end of its own
  * when the parent closes it (or dies). Returns NULL where the platform
  * cannot start processes (the ISO fallback: always) or when the system
  * refuses (errno set). */

@@ -58,6 +58,9 @@ struct render_ctx {
     int record_top, top_fresh;
     render_line_sample *top_samples;
     long top_count;
+
+    render_pixel_hook pixel_hook; /* progress; NULL for none */
+    void *pixel_hook_user;
 };
 
 void camera_frame_init(camera_frame *frame, const camera *c, int width, int height);
