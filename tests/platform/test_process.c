@@ -201,7 +201,6 @@ Suite *suite_process(void)
     tcase_add_test(tc, test_killed_worker_ends_its_stream);
     tcase_add_test(tc, test_worker_ignores_stopping_signals);
     tcase_add_test(tc, test_two_workers_apart);
-    tcase_set_timeout(tc, 60);
     suite_add_tcase(s, tc);
     return s;
 }

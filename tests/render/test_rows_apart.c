@@ -276,7 +276,6 @@ Suite *suite_rows_apart(void)
     tcase_add_loop_test(tc, each_block_in_its_own_context, 0, 5);
     tcase_add_test(tc, shared_corners_counted_once);
     tcase_add_test(tc, nothing_recorded_unless_asked);
-    tcase_set_timeout(tc, 300); /* level 4 under an emulator */
     suite_add_tcase(s, tc);
     return s;
 }
