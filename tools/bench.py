@@ -3,6 +3,7 @@
 
     tools/bench.py [--build DIR] [--out DIR] [--only aa,soft,recdepth,pov] [--write-docs]
     tools/bench.py --jobs [--write-docs]       (the same as --only jobs)
+    tools/bench.py --only jobs_memory          (its memory table alone)
 
 Renders the scenes of scenes/bench/ (and the 80 000-triangle mesh that
 tools/gen-mesh makes) and prints Markdown tables:
@@ -205,6 +206,10 @@ class Bench:
     def jobs(self):
         return jobs_table(self)
 
+    def jobs_memory(self):  # the PSS table of --jobs alone (load does not change it)
+        online = os.cpu_count() or 1
+        return jobs_memory_table(self, [n for n in (1, 2, 4, 8, 16, 32, 64) if n <= online] or [1])
+
     def pov(self):
         if not shutil.which("povray"):
             return "POV-Ray is not installed (apt-get install povray): no comparison."
@@ -313,8 +318,12 @@ def jobs_table(bench):
     lines += ["", "![Speed-up of the sphere grid at 800 x 600, level 2, against the number of processes]"
                   "(img/bench-jobs.svg)"]
     bench.jobs_subtitle = "scenes/bench/spheres.rl, 800 x 600, -ar2; %d processors online" % online
-    memory = ["", "Peak proportional set size of all the processes together (parent and workers, from "
-                  "/proc/PID/smaps_rollup every 5 ms), the 80 000-triangle mesh at 800 x 600, level 2:", "",
+    return "\n".join(lines + [""] + [jobs_memory_table(bench, counts)])
+
+
+def jobs_memory_table(bench, counts):
+    memory = ["Peak proportional set size of all the processes together (parent and workers, from "
+                 "/proc/PID/smaps_rollup every 5 ms), the 80 000-triangle mesh at 800 x 600, level 2:", "",
               "| processes | peak PSS MiB | against -j1 |", "| --- | --- | --- |"]
     one = None
     for n in sorted(set([1, 2, 4] + counts)):
@@ -322,7 +331,7 @@ def jobs_table(bench):
                         "-w800", "-h600", "-ar2"])
         one = one or mib
         memory.append("| %d | %.1f | %.2f |" % (n, mib, mib / one))
-    return "\n".join(lines + memory)
+    return "\n".join(memory)
 
 
 def write_docs(sections, bench):
