@@ -1,7 +1,8 @@
 # Interrupting several tracer processes (-j3, docs/output.md): the output
 # keeps the rows finished from the top, as a valid file, and -c finishes it
-# byte for byte; with SIGINT (after exactly N rows, through the test hook,
-# and a real one), SIGTERM at two points and SIGHUP. Before the first row,
+# byte for byte; with SIGINT, SIGTERM and SIGHUP after exactly N rows
+# (through the test hook), and real ones: SIGINT, SIGTERM at two points and
+# SIGHUP. Before the first row,
 # nothing is written; two SIGINTs leave an image (the earlier one or the
 # rows kept); a parent killed outright leaves no worker running.
 . "$(dirname "$0")/lib.sh"
@@ -35,6 +36,19 @@ for f in $formats; do
     cmp -s got.raw want.raw || fail "$f: the $n rows -j3 kept differ from the full render's first rows"
     expect_status 0 "$RAYLAB" -i"$scene" -opart.$f -w64 -h48 -ar2 --quiet -j3 -c
     cmp -s part.$f full.$f || fail "$f: -j3 resumed after $n rows, the file differs from an uninterrupted render"
+  done
+done
+# The same with SIGTERM and SIGHUP at exactly N rows (their own statuses).
+for sig in TERM:143 HUP:129; do
+  [ "${RAYLAB_PLATFORM:-posix}" != iso ] || break # (no such signals in ISO C)
+  for n in $points; do
+    rm -f part.tga
+    expect_status "${sig#*:}" "$RAYLAB" -i"$scene" -opart.tga -w64 -h48 -ar2 --quiet -j3 --interrupt-after=$n:"${sig%:*}"
+    expect_stderr "kept $n of 48 rows in part.tga"
+    to_ppm part.tga part.ppm || { fail "SIG${sig%:*}: the -j3 file stopped after $n rows is not readable"; continue; }
+    [ "$(sed -n 2p part.ppm)" = "64 $n" ] || fail "SIG${sig%:*}: the -j3 file is $(sed -n 2p part.ppm), expected 64 $n"
+    expect_status 0 "$RAYLAB" -i"$scene" -opart.tga -w64 -h48 -ar2 --quiet -j3 -c
+    cmp -s part.tga full.tga || fail "SIG${sig%:*}: -j3 resumed after $n rows, the file differs from an uninterrupted render"
   done
 done
 
