@@ -89,6 +89,7 @@ void scene_free(scene *s)
     for (i = 0; i < s->input_file_count; i++)
         free(s->input_files[i]);
     free(s->input_files);
+    free(s->input_file_kinds);
     free(s->all_objects);
     free(s->objects);
     free(s->lights);
@@ -163,14 +164,21 @@ const char *scene_keep_string(scene *s, const char *text)
     return copy;
 }
 
-int scene_add_input_file(scene *s, const char *path)
+int scene_add_input_file(scene *s, const char *path, const char *kind)
 {
     char *copy;
     char **grown = rl_grow_array(s->input_files, &s->input_file_capacity, s->input_file_count + 1,
                                  sizeof *s->input_files);
+    const char **kinds;
     if (!grown)
         return -1;
     s->input_files = grown;
+    kinds = rl_grow_array(s->input_file_kinds, &s->input_file_kind_capacity, s->input_file_count + 1,
+                          sizeof *s->input_file_kinds);
+    if (!kinds)
+        return -1;
+    s->input_file_kinds = kinds;
+    kinds[s->input_file_count] = kind;
     copy = rl_strdup(path);
     if (!copy)
         return -1;
@@ -180,8 +188,9 @@ int scene_add_input_file(scene *s, const char *path)
 
 /* 4.4.11.1: file names are used as written (case-sensitive where the system
  * is). A relative name that is not found from the current directory is
- * tried beside the scene file, so scenes render from any directory. */
-static char *image_path_beside_scene(const char *scene_file, const char *path)
+ * tried beside the scene file, so scenes render from any directory. The
+ * mesh files of a Trianglelist follow the same rule. */
+static char *path_beside_scene(const char *scene_file, const char *path)
 {
     const char *slash = strrchr(scene_file, '/');
     size_t dir_length, path_length;
@@ -226,7 +235,7 @@ const raster *scene_load_image(scene *s, const char *path, image_format format, 
         if (s->images[i]->format == format && strcmp(s->images[i]->path, path) == 0)
             return &s->images[i]->raster;
     if (!file_exists(path)) {
-        beside = image_path_beside_scene(s->file, path);
+        beside = path_beside_scene(s->file, path);
         if (beside && file_exists(beside))
             chosen = beside;
     }
@@ -247,7 +256,7 @@ const raster *scene_load_image(scene *s, const char *path, image_format format, 
         free(beside);
         return NULL;
     }
-    if (scene_add_input_file(s, chosen) != 0) {
+    if (scene_add_input_file(s, chosen, "image file") != 0) {
         rl_error_set(err, loc, "out of memory loading image '%s'", path);
         raster_free(&entry->raster);
         free(entry->path);
@@ -259,4 +268,19 @@ const raster *scene_load_image(scene *s, const char *path, image_format format, 
     entry->format = format;
     s->images[s->image_count++] = entry;
     return &entry->raster;
+}
+
+const char *scene_find_file(scene *s, const char *path)
+{
+    char *beside;
+    const char *kept = path;
+    if (file_exists(path))
+        return path;
+    beside = path_beside_scene(s->file, path);
+    if (!beside)
+        return path;
+    if (file_exists(beside))
+        kept = scene_keep_string(s, beside);
+    free(beside);
+    return kept;
 }
