@@ -1,7 +1,7 @@
 /* The command line of 3.2: each flag with its argument attached (-w320),
  * in any order, overriding the scene's Globals; plus our additions (-c,
  * --rows, --stats, --progress, --check, --help, --version, "-" for the
- * standard streams). */
+ * standard streams, -j). */
 #ifndef RAYLAB_OPTIONS_H
 #define RAYLAB_OPTIONS_H
 
@@ -49,6 +49,8 @@ typedef struct options {
     int has_weight_cutoff;
     double weight_cutoff;         /* --weight-cutoff=W (benchmarks; docs/shading.md) */
     int has_gamma, srgb;          /* --gamma=srgb (1) or --gamma=linear (0) */
+    int has_jobs, jobs;           /* -j<n>, --jobs=<n>: tracer processes */
+    int block_rows;               /* --block-rows=K (benchmarks; docs/output.md), 0 for the default */
 } options;
 
 /* Returns 0, or -1 with a one-line message (no "error:" prefix). */

@@ -10,6 +10,9 @@
 /* The same limits as the Globals keywords (docs/limits.md). */
 #define SIDE_MAX 1000000L
 #define RECDEPTH_MAX 100000000L
+/* Tracer processes for -j: more than any machine we know has cores, and
+ * few enough that the parent's two pipes a worker fit any file limit. */
+#define JOBS_MAX 256
 
 static int fail(char *message, size_t size, const char *format, ...) RL_PRINTF(3, 4);
 
@@ -86,7 +89,8 @@ typedef struct value_flag {
     const char *what, *example;
 } value_flag;
 
-enum { F_INPUT, F_OUTPUT, F_FORMAT, F_WIDTH, F_HEIGHT, F_DISPLAY, F_RECDEPTH, F_AA_LEVEL, F_AA_THRESHOLD, F_AA_JITTER };
+enum { F_INPUT, F_OUTPUT, F_FORMAT, F_WIDTH, F_HEIGHT, F_DISPLAY, F_RECDEPTH, F_AA_LEVEL, F_AA_THRESHOLD, F_AA_JITTER,
+       F_JOBS };
 
 /* Longest names first, so "-ar" is not read as "-a" + "r". */
 static const value_flag value_flags[] = {
@@ -100,6 +104,7 @@ static const value_flag value_flags[] = {
     {"-h", F_HEIGHT, "the picture height", "-h240"},
     {"-d", F_DISPLAY, "the display mode", "-d1"},
     {"-r", F_RECDEPTH, "the recursion depth", "-r5"},
+    {"-j", F_JOBS, "the number of tracer processes", "-j4"},
 };
 
 /* -h alone, or -help, is most likely a wish for help. */
@@ -126,6 +131,8 @@ static int *given_flag(options *o, int kind, int *has_input, int *has_output)
         return &o->has_aa_level;
     case F_AA_THRESHOLD:
         return &o->has_aa_threshold;
+    case F_JOBS:
+        return &o->has_jobs;
     default:
         return &o->has_aa_jitter;
     }
@@ -156,6 +163,8 @@ static int set_value(options *o, int kind, const char *flag, const char *value, 
         return integer_value(flag, value, 0, 4, &o->aa_level, message, size);
     case F_AA_THRESHOLD:
         return number_value(flag, value, 0.0, 3.0, &o->aa_threshold, message, size);
+    case F_JOBS:
+        return integer_value(flag, value, 1, JOBS_MAX, &o->jobs, message, size);
     default:
         return number_value(flag, value, 0.0, 1.0, &o->aa_jitter, message, size);
     }
@@ -271,14 +280,27 @@ static int switch_argument(options *o, const char *arg, char *message, size_t si
         if (o->interrupt_after > 0)
             return fail(message, size, "--interrupt-after is given more than once");
         return interrupt_value(o, arg + 18, message, size);
+    } else if (strncmp(arg, "--jobs=", 7) == 0) {
+        if (o->has_jobs)
+            return fail(message, size, "-j and --jobs may be given once, and not both");
+        o->has_jobs = 1;
+        return integer_value("--jobs", arg + 7, 1, JOBS_MAX, &o->jobs, message, size);
+    } else if (strncmp(arg, "--block-rows=", 13) == 0) {
+        if (o->block_rows > 0)
+            return fail(message, size, "--block-rows is given more than once");
+        return integer_value("--block-rows", arg + 13, 1, SIDE_MAX, &o->block_rows, message, size);
     } else if (strncmp(arg, "--weight-cutoff=", 16) == 0) {
         if (once(&o->has_weight_cutoff, "--weight-cutoff", message, size) != 0)
             return -1;
         return number_value("--weight-cutoff", arg + 16, 0.0, 1.0, &o->weight_cutoff, message, size);
     } else if (strcmp(arg, "--rows") == 0 || strcmp(arg, "--interrupt-after") == 0 ||
-               strcmp(arg, "--weight-cutoff") == 0) {
+               strcmp(arg, "--weight-cutoff") == 0 || strcmp(arg, "--jobs") == 0 || strcmp(arg, "--block-rows") == 0) {
         return fail(message, size, "%s needs a value after '=', e.g. %s", arg,
-                    arg[2] == 'r' ? "--rows=0:120" : arg[2] == 'i' ? "--interrupt-after=10" : "--weight-cutoff=0.01");
+                    arg[2] == 'r'   ? "--rows=0:120"
+                    : arg[2] == 'i' ? "--interrupt-after=10"
+                    : arg[2] == 'j' ? "--jobs=4"
+                    : arg[2] == 'b' ? "--block-rows=16"
+                                    : "--weight-cutoff=0.01");
     } else if (arg[1] == 'q' || arg[1] == 't' || arg[1] == 'l' || arg[1] == 'c') {
         return fail(message, size, "-%c takes no value: '%s'", arg[1], arg);
     } else {
@@ -336,6 +358,8 @@ void options_print_help(FILE *out)
           "  -t           full trace (the default)\n"
           "  -l           list the display modes and exit\n"
           "  -c           continue an interrupted render into the same output\n"
+          "  -j<n>        render with n tracer processes (--jobs=<n>; default: one a processor);\n"
+          "               the picture and its statistics are the same for every n\n"
           "  --rows=A:B   render only rows A to B-1 into a strip image (rl-join joins strips)\n"
           "  --gamma=srgb write sRGB-encoded values and read image maps as sRGB;\n"
           "               --gamma=linear (the default) writes the values as they are\n"

@@ -12,7 +12,7 @@ static void progress_draw(progress *p, int pixels);
 
 /* How often the line may be redrawn, in seconds: 0.2, or
  * RAYLAB_PROGRESS_INTERVAL (the tests set 0 to see every update). */
-static double progress_interval(void)
+double progress_redraw_interval(void)
 {
     const char *text = getenv("RAYLAB_PROGRESS_INTERVAL");
     double interval = text ? strtod(text, NULL) : 0.2;
@@ -25,7 +25,7 @@ void progress_start(progress *p, int enabled, int rows_total, int rows_before, i
     p->enabled = enabled;
     p->start = platform_seconds();
     p->last_shown = -1.0;
-    p->interval = progress_interval();
+    p->interval = progress_redraw_interval();
     p->rows_total = rows_total;
     p->rows_before = rows_before;
     p->rows_done = rows_before;
@@ -202,6 +202,10 @@ void stats_print(FILE *out, const run_summary *r, const render_stats *s)
         if (s->intersection_tests[i])
             fprintf(out, "    %-14s %14llu\n", kind_names[i], s->intersection_tests[i]);
     fprintf(out, "  time            %14.3f s  (CPU %.3f s)\n", r->seconds, r->cpu_seconds);
+    fprintf(out, "  processes       %14d", r->processes);
+    if (r->processes > 1)
+        fprintf(out, "  (rays traced twice where their blocks meet: %llu)", r->rays_traced_again);
+    fputc('\n', out);
 }
 
 int stats_write_json(FILE *f, const run_summary *r, const render_stats *s)
@@ -225,6 +229,7 @@ int stats_write_json(FILE *f, const run_summary *r, const render_stats *s)
         fprintf(f, "%s\"%s\": %llu", first ? "" : ", ", kind_names[i], s->intersection_tests[i]);
         first = 0;
     }
-    fprintf(f, "},\n  \"seconds\": %.6f,\n  \"cpu_seconds\": %.6f\n}\n", r->seconds, r->cpu_seconds);
+    fprintf(f, "},\n  \"seconds\": %.6f,\n  \"cpu_seconds\": %.6f,\n", r->seconds, r->cpu_seconds);
+    fprintf(f, "  \"processes\": %d,\n  \"rays_traced_again\": %llu\n}\n", r->processes, r->rays_traced_again);
     return ferror(f) ? -1 : 0;
 }
