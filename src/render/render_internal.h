@@ -51,6 +51,12 @@ struct render_ctx {
     long cache_columns;
     int cache_row; /* the picture row the cache holds, -1 none */
 
+    /* Rows rendered apart (render_row_top_samples): the top-line samples
+     * this row traced itself, when it traced that line afresh. */
+    int record_top, top_fresh;
+    render_line_sample *top_samples;
+    long top_count;
+
     render_pixel_hook pixel_hook; /* progress; NULL for none */
     void *pixel_hook_user;
 };
