@@ -47,7 +47,8 @@ tools/gen-mesh makes) and prints Markdown tables:
             of all the processes together on the mesh at 800 x 600, level 2
 
 CPU time is the user + system time of the whole process (parsing included),
-from getrusage of the child. Instruction counts do not depend on the load
+from getrusage of the child. Every section but jobs renders with one tracer
+process (-j1, where raylab has -j). Instruction counts do not depend on the load
 of the machine; CPU seconds do, a little. --write-docs replaces the tables
 between the <!-- bench:NAME --> markers of docs/performance.md.
 """
@@ -125,6 +126,16 @@ def run_timed(command, cwd=None):
 
 
 _PERF_WORKS = None
+_ONE_PROCESS = {}
+
+
+def one_process(raylab):
+    """["-j1"] where raylab renders with several processes by default (one a
+    processor): the figures here are of one tracer process."""
+    if raylab not in _ONE_PROCESS:
+        done = subprocess.run([raylab, "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        _ONE_PROCESS[raylab] = ["-j1"] if "-j<n>" in done.stdout.decode(errors="replace") else []
+    return _ONE_PROCESS[raylab]
 
 
 def count_instructions(command, cwd=None):
@@ -143,10 +154,10 @@ def count_instructions(command, cwd=None):
         return None, "neither perf's counters nor valgrind"
     done = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null"] + command, cwd=cwd,
                           stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    match = re.search(r"Collected : (\d+)", done.stderr.decode(errors="replace"))
-    if done.returncode != 0 or not match:
+    counts = re.findall(r"Collected : (\d+)", done.stderr.decode(errors="replace"))  # a line a process
+    if done.returncode != 0 or not counts:
         raise SystemExit("bench: callgrind of %s failed" % " ".join(command))
-    return int(match.group(1)), "callgrind"
+    return sum(int(c) for c in counts), "callgrind"
 
 
 # ---- where the instructions go (callgrind, a build with -g) ----
@@ -268,8 +279,9 @@ class Bench:
         """Renders with raylab (default --build's); returns (cpu seconds, stats dict, image path)."""
         image = os.path.join(self.out, "%s-%s.ppm" % (scene, tag))
         stats = os.path.join(self.out, "%s-%s.json" % (scene, tag))
-        command = [raylab or self.raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm", "--quiet",
-                   "--stats=" + stats] + flags
+        raylab = raylab or self.raylab
+        command = [raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm", "--quiet",
+                   "--stats=" + stats] + one_process(raylab) + flags
         cpu, _ = run_timed(command)
         with open(stats) as f:
             return cpu, json.load(f), image
@@ -329,7 +341,8 @@ class Bench:
         """("1 234", counter) for the whole process of raylab on scene, or ("-", why)."""
         image = os.path.join(self.out, "%s-count.ppm" % scene)
         stats = os.path.join(self.out, "%s-count.json" % scene)
-        command = [raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm", "--quiet", "--stats=" + stats] + flags
+        command = [raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm", "--quiet",
+                   "--stats=" + stats] + one_process(raylab) + flags
         count, counter = count_instructions(command)
         if count is None:
             return "-", counter
@@ -357,7 +370,7 @@ class Bench:
         stats = os.path.join(self.out, "%s-profile.json" % scene)
         done = subprocess.run(["valgrind", "--tool=callgrind", "--compress-strings=no", "--compress-pos=no",
                                "--callgrind-out-file=" + out, raylab, "-i" + self.scene_paths[scene], "-o" + image,
-                               "-fppm", "--quiet", "--stats=" + stats] + flags,
+                               "-fppm", "--quiet", "--stats=" + stats] + one_process(raylab) + flags,
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         if done.returncode != 0:
             raise SystemExit("bench: callgrind of %s failed:\n%s" % (scene, done.stderr.decode(errors="replace")))
@@ -420,7 +433,7 @@ class Bench:
             rays = runs[0][1]["total_rays"]
             image = os.path.join(self.out, "%s-count.ppm" % scene)
             count, counter = count_instructions([self.raylab, "-i" + self.scene_paths[scene], "-o" + image, "-fppm",
-                                                 "--quiet"])
+                                                 "--quiet"] + one_process(self.raylab))
             results.append((cpu, count))
             lines.append("| %d | %.3f | %s | %d | %s |" % (k * k, cpu, "-" if count is None else "%d" % count, rays,
                                                           "-" if count is None else "%.0f" % (count / rays)))
@@ -434,7 +447,7 @@ class Bench:
         lines = ["| scene | MB | CPU s | MB per CPU s | instructions per byte |", "| --- | --- | --- | --- | --- |"]
         path = self.scene_paths["mesh"]
         size = os.path.getsize(path)
-        command = [self.raylab, "-i" + path, "-w1", "-h1", "-fnone", "--quiet"]
+        command = [self.raylab, "-i" + path, "-w1", "-h1", "-fnone", "--quiet"] + one_process(self.raylab)
         cpu = min(run_timed(command)[0] for _ in range(7))
         count, _ = count_instructions(command)
         lines.append("| mesh (80 000 triangles, parsed and prepared) | %.2f | %.3f | %.0f | %s |" % (
