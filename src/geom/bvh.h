@@ -8,6 +8,8 @@
 #define RAYLAB_GEOM_BVH_H
 
 #include <float.h>
+#include <stddef.h>
+#include <stdint.h>
 
 #include "geom/shape.h"
 
@@ -56,6 +58,9 @@ typedef struct bvh_build_options {
 /* Builds over item_count finite boxes. Returns 0, or -1 when out of memory
  * (out is then empty). item_count 0 gives an empty tree. */
 int bvh_build(bvh *out, const bbox *item_boxes, int item_count, const bvh_build_options *options);
+/* The same tree, built in the caller's array (no copy): item_boxes is left
+ * in leaf order, item_boxes[i] the box of item order[i]. */
+int bvh_build_in_place(bvh *out, bbox *item_boxes, int item_count, const bvh_build_options *options);
 void bvh_free(bvh *b);
 
 /* A ray prepared for slab tests: reciprocal direction, with +-infinity
@@ -117,6 +122,113 @@ static inline int bvh_ray_hits_box(const bvh_ray *br, const double lo[3], const 
 }
 
 int bvh_ray_hits_bbox(const bvh_ray *br, bbox box, double tmin, double tmax, double *entry);
+
+/* ---- the traversal layout ----
+ * The tree flattened for traversal: an inner node holds the boxes of its two
+ * children side by side, so that one visit reads both (the layout of
+ * Embree's wide nodes, with two children), and a child is either another
+ * pair node or a leaf's range of items, which needs no node of its own.
+ * The world keeps double boxes; a mesh keeps float boxes rounded outward,
+ * 64 bytes a node. */
+typedef struct bvh_child {
+    uint32_t first; /* inner (count 0): a pair node; leaf: its first item */
+    uint32_t count; /* leaf: its items (> 0); inner: 0 */
+} bvh_child;
+
+typedef struct bvh_pair_node {
+    double bounds[2][3][2]; /* [low, high][axis][child] */
+    bvh_child child[2];
+} bvh_pair_node;
+
+typedef struct bvh_float_pair_node {
+    float bounds[2][3][2]; /* [low, high][axis][child], rounded outward */
+    bvh_child child[2];
+} bvh_float_pair_node;
+
+/* The root of a flattened tree: its box and what it is. */
+typedef struct bvh_root {
+    double bounds[2][3]; /* for a float tree: the float box, rounded outward */
+    bvh_child child;
+} bvh_root;
+
+/* The pair nodes of a tree from bvh_build: (node_count - 1) / 2 of them in
+ * depth-first order (*pairs is NULL when the root is a leaf). Returns 0, or
+ * -1 when out of memory. */
+int bvh_make_pairs(const bvh *tree, bvh_pair_node **pairs, bvh_root *root);
+int bvh_make_float_pairs(const bvh *tree, bvh_float_pair_node **pairs, bvh_root *root);
+
+/* A ray for pair-node tests: per axis, the index into a node's flattened
+ * bounds of the near plane and of the far plane of its first child (the
+ * second child's are the next ones). The ray's sign data are chosen once,
+ * so the tests of a traversal read them from registers. */
+typedef struct bvh_pair_ray {
+    /* Named members rather than arrays indexed by axis: a local copy is
+     * then split into scalars that stay in registers through a traversal,
+     * where an array would be reloaded after every store to a double. */
+    double origin_x, origin_y, origin_z, inverse_x, inverse_y, inverse_z;
+    ptrdiff_t near_x, near_y, near_z, far_x, far_y, far_z; /* pointer-sized: an address offset */
+} bvh_pair_ray;
+
+static inline void bvh_pair_ray_init(bvh_pair_ray *pr, const bvh_ray *br)
+{
+    pr->origin_x = br->origin[0];
+    pr->origin_y = br->origin[1];
+    pr->origin_z = br->origin[2];
+    pr->inverse_x = br->inverse[0];
+    pr->inverse_y = br->inverse[1];
+    pr->inverse_z = br->inverse[2];
+    pr->near_x = br->negative[0] * 6;
+    pr->near_y = br->negative[1] * 6 + 2;
+    pr->near_z = br->negative[2] * 6 + 4;
+    pr->far_x = (1 - br->negative[0]) * 6;
+    pr->far_y = (1 - br->negative[1]) * 6 + 2;
+    pr->far_z = (1 - br->negative[2]) * 6 + 4;
+}
+
+/* One axis of the slab test: narrows [*near, *far] to the slab's. */
+#define BVH_PAIR_SLAB(bounds, near_index, far_index, origin, inverse, near, far)                                       \
+    do {                                                                                                                \
+        double t0_ = ((double)(bounds)[near_index] - (origin)) * (inverse);                                          \
+        double t1_ = ((double)(bounds)[far_index] - (origin)) * (inverse);                                           \
+        near = t0_ > near ? t0_ : near;                                                                                \
+        far = t1_ < far ? t1_ : far;                                                                                   \
+    } while (0)
+
+/* bvh_ray_hits_bounds for child c of a pair node (bounds: its flattened
+ * bounds), with the same roundings, so the same answer and entry. */
+static inline int bvh_pair_hits_child(const bvh_pair_ray *pr, const double *bounds, int c, double tmin, double tmax,
+                                      double *entry)
+{
+    double near = tmin, far = tmax;
+    bounds += c;
+    BVH_PAIR_SLAB(bounds, pr->near_x, pr->far_x, pr->origin_x, pr->inverse_x, near, far);
+    BVH_PAIR_SLAB(bounds, pr->near_y, pr->far_y, pr->origin_y, pr->inverse_y, near, far);
+    BVH_PAIR_SLAB(bounds, pr->near_z, pr->far_z, pr->origin_z, pr->inverse_z, near, far);
+    far *= BVH_WIDEN_UP;
+    *entry = near;
+    return near <= far;
+}
+
+/* The same for float bounds: each plane is converted exactly to double. */
+static inline int bvh_pair_hits_float_child(const bvh_pair_ray *pr, const float *bounds, int c, double tmin,
+                                            double tmax, double *entry)
+{
+    double near = tmin, far = tmax;
+    bounds += c;
+    BVH_PAIR_SLAB(bounds, pr->near_x, pr->far_x, pr->origin_x, pr->inverse_x, near, far);
+    BVH_PAIR_SLAB(bounds, pr->near_y, pr->far_y, pr->origin_y, pr->inverse_y, near, far);
+    BVH_PAIR_SLAB(bounds, pr->near_z, pr->far_z, pr->origin_z, pr->inverse_z, near, far);
+    far *= BVH_WIDEN_UP;
+    *entry = near;
+    return near <= far;
+}
+
+/* A child waiting on a traversal stack, with where the ray enters it. */
+typedef struct bvh_pending_child {
+    bvh_child child;
+    double entry;
+} bvh_pending_child;
+
 
 /* Called for each item of a leaf the ray reaches: tests it against the
  * interval (tmin, *tmax) and, on a hit, lowers *tmax to the hit's

@@ -70,13 +70,6 @@ render_ctx *render_ctx_new(const scene *s, const render_settings *rs, rl_error *
     camera_frame_init(&ctx->camera, &s->camera, rs->width, rs->height);
     geom_ctx_init(&ctx->geom);
     ctx->cache_row = -1;
-    ctx->shadow_cache_size = (s->light_count > 0 ? (size_t)s->light_count : 1) * sizeof *ctx->shadow_cache;
-    ctx->shadow_cache = calloc(1, ctx->shadow_cache_size);
-    if (!ctx->shadow_cache) {
-        rl_error_set(err, srcloc_file(s->file), "out of memory");
-        render_ctx_free(ctx);
-        return NULL;
-    }
     ctx->cells = ctx->settings.aa_level >= 1 ? 1 << (ctx->settings.aa_level - 1) : 0;
     if (ctx->cells && allocate_cache(ctx, err) != 0) {
         render_ctx_free(ctx);
@@ -93,7 +86,6 @@ void render_ctx_free(render_ctx *ctx)
     free(ctx->stack);
     free(ctx->cache);
     free(ctx->top_samples);
-    free((void *)ctx->shadow_cache);
     free(ctx);
 }
 
@@ -135,14 +127,12 @@ void render_stats_difference(render_stats *out, const render_stats *later, const
     stats_combine(out, later, earlier, 1);
 }
 
-/* A camera ray's counts depend on that ray alone (render.h): the lights'
- * blocker cache starts empty for each. (Carried from ray to ray it would
- * also cost more tests than it saves on the bench scenes:
- * docs/performance.md.) */
+/* A camera ray's counts depend on that ray alone (render.h): nothing is
+ * carried from ray to ray (there is no shadow cache: docs/performance.md,
+ * "No shadow cache"). */
 static rgb trace_through(render_ctx *ctx, double x, double y, uint64_t id)
 {
     ray r;
-    memset((void *)ctx->shadow_cache, 0, ctx->shadow_cache_size);
     r.origin = ctx->camera.eye;
     r.direction = camera_direction(&ctx->camera, x, y);
     return trace_camera_ray(ctx, &r, id);

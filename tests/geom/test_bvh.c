@@ -297,6 +297,115 @@ START_TEST(test_empty_tree)
 }
 END_TEST
 
+/* ---- building in place ----------------------------------------------------- */
+
+/* The in-place build makes the same tree as the copying one, and leaves the
+ * boxes in leaf order. */
+static void check_in_place(const bbox *boxes, int count, const char *name)
+{
+    bbox *sorted = malloc((size_t)count * sizeof *sorted);
+    bvh copied, in_place;
+    int i;
+    memcpy(sorted, boxes, (size_t)count * sizeof *sorted);
+    ck_assert_int_eq(bvh_build(&copied, boxes, count, &test_options), 0);
+    ck_assert_int_eq(bvh_build_in_place(&in_place, sorted, count, &test_options), 0);
+    ck_assert_msg(copied.node_count == in_place.node_count && copied.depth == in_place.depth,
+                  "'%s': %d nodes, depth %d against %d, %d", name, copied.node_count, copied.depth,
+                  in_place.node_count, in_place.depth);
+    ck_assert_msg(memcmp(copied.nodes, in_place.nodes, (size_t)copied.node_count * sizeof *copied.nodes) == 0,
+                  "'%s': the nodes differ", name);
+    ck_assert_msg(memcmp(copied.order, in_place.order, (size_t)count * sizeof *copied.order) == 0,
+                  "'%s': the leaf order differs", name);
+    for (i = 0; i < count; i++)
+        ck_assert_msg(memcmp(&sorted[i], &boxes[in_place.order[i]], sizeof(bbox)) == 0,
+                      "'%s': box %d is not the box of item %d", name, i, in_place.order[i]);
+    bvh_free(&copied);
+    bvh_free(&in_place);
+    free(sorted);
+}
+
+START_TEST(test_in_place_build_is_the_same_tree)
+{
+    draw d = {31, 0};
+    bbox *boxes = random_boxes(3000, &d);
+    bbox *awkward = malloc(1000 * sizeof *awkward);
+    int k, i;
+    check_in_place(boxes, 3000, "random boxes");
+    check_in_place(boxes, 7, "seven random boxes");
+    for (k = 0; k < (int)(sizeof awkward_cases / sizeof awkward_cases[0]); k++) {
+        int count = awkward_cases[k].count < 1000 ? awkward_cases[k].count : 1000;
+        for (i = 0; i < count; i++)
+            awkward[i] = awkward_box(awkward_cases[k].kind, i);
+        check_in_place(awkward, count, awkward_cases[k].name);
+    }
+    free(awkward);
+    free(boxes);
+}
+END_TEST
+
+/* ---- the traversal layout --------------------------------------------------- */
+
+/* Walks the binary tree and the pair nodes together: the same leaves in the
+ * same order, each child's box copied (double) or rounded outward to the
+ * nearest float (float). Returns the number of leaves below. */
+static int check_pairs_below(const bvh *tree, int node, const bvh_pair_node *pairs, const bvh_float_pair_node *floats,
+                             bvh_child child, int *next_pair)
+{
+    const bvh_node *n = &tree->nodes[node];
+    int c, side, axis, children[2];
+    if (n->count > 0) {
+        ck_assert_msg(child.count == (uint32_t)n->count && child.first == (uint32_t)n->first,
+                      "leaf %d: (%u, %u), expected (%d, %d)", node, child.first, child.count, n->first, n->count);
+        return 1;
+    }
+    ck_assert_msg(child.count == 0 && child.first == (uint32_t)*next_pair, "inner node %d: pair %u, expected %d", node,
+                  child.first, *next_pair);
+    (*next_pair)++;
+    children[0] = node + 1;
+    children[1] = n->first;
+    for (c = 0; c < 2; c++)
+        for (side = 0; side < 2; side++)
+            for (axis = 0; axis < 3; axis++) {
+                double exact = tree->nodes[children[c]].bounds[side][axis];
+                float rounded = floats[child.first].bounds[side][axis][c];
+                ck_assert(pairs[child.first].bounds[side][axis][c] == exact);
+                ck_assert_msg(side == 0 ? rounded <= exact && nextafterf(rounded, INFINITY) > exact
+                                        : rounded >= exact && nextafterf(rounded, -INFINITY) < exact,
+                              "node %d child %d: %.9g does not round %.17g outward", node, c, rounded, exact);
+            }
+    ck_assert(memcmp(&pairs[child.first].child, &floats[child.first].child, sizeof pairs->child) == 0);
+    return check_pairs_below(tree, children[0], pairs, floats, pairs[child.first].child[0], next_pair) +
+           check_pairs_below(tree, children[1], pairs, floats, pairs[child.first].child[1], next_pair);
+}
+
+START_TEST(test_pair_nodes_follow_the_tree)
+{
+    int count = _i == 0 ? 1 : _i == 1 ? 5 : 3000;
+    draw d = {57, 0};
+    bbox *boxes = random_boxes(count, &d);
+    bvh tree;
+    bvh_pair_node *pairs;
+    bvh_float_pair_node *floats;
+    bvh_root root, float_root;
+    int next_pair = 0, leaves = 0, i;
+    ck_assert_int_eq(bvh_build(&tree, boxes, count, &test_options), 0);
+    ck_assert_int_eq(bvh_make_pairs(&tree, &pairs, &root), 0);
+    ck_assert_int_eq(bvh_make_float_pairs(&tree, &floats, &float_root), 0);
+    ck_assert(memcmp(root.bounds, tree.nodes[0].bounds, sizeof root.bounds) == 0);
+    ck_assert(memcmp(&root.child, &float_root.child, sizeof root.child) == 0);
+    for (i = 0; i < 3; i++)
+        ck_assert(float_root.bounds[0][i] <= root.bounds[0][i] && float_root.bounds[1][i] >= root.bounds[1][i]);
+    leaves = check_pairs_below(&tree, 0, pairs, floats, root.child, &next_pair);
+    ck_assert_int_eq(next_pair, (tree.node_count - 1) / 2);
+    ck_assert_int_eq(leaves, (tree.node_count + 1) / 2);
+    ck_assert(count > 1 || (pairs == NULL && floats == NULL));
+    free(pairs);
+    free(floats);
+    bvh_free(&tree);
+    free(boxes);
+}
+END_TEST
+
 /* ---- the slab test ------------------------------------------------------- */
 
 typedef struct slab_case {
@@ -371,6 +480,8 @@ Suite *suite_bvh(void)
     tcase_add_loop_test(tc, test_awkward_inputs_stay_shallow_and_correct, 0,
                         (int)(sizeof awkward_cases / sizeof awkward_cases[0]));
     tcase_add_test(tc, test_empty_tree);
+    tcase_add_test(tc, test_in_place_build_is_the_same_tree);
+    tcase_add_loop_test(tc, test_pair_nodes_follow_the_tree, 0, 3);
     tcase_add_loop_test(tc, test_slab_cases, 0, (int)(sizeof slab_cases / sizeof slab_cases[0]));
     tcase_add_test(tc, test_flat_box);
     suite_add_tcase(s, tc);
