@@ -53,7 +53,7 @@ static void lexer_end_line(lexer *lx)
         return;
     }
     lx->line++;
-    lx->column = 1;
+    lx->column = 1; /* a line starts at column 1 */
 }
 
 static int forbidden_byte(lexer *lx, rl_error *err)
