@@ -24,7 +24,7 @@
 #include "geom/mesh_reader.h"
 #include "geom/trianglelist.h"
 
-static const bvh_build_options bench_bvh_options = {8, 2.0, 1.0};
+static const bvh_build_options bench_bvh_options = {8, 2.0, 1.0, BVH_LINEAR_ITEM_COUNT};
 
 static double cpu_seconds(void)
 {

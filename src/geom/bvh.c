@@ -1,5 +1,6 @@
 /* The bounding volume hierarchy of bvh.h: binned SAH construction (Wald
- * 2007) and near-child-first traversal with a robust slab test (Ize 2013). */
+ * 2007), the linear build for many items (Lauterbach 2009, Karras 2012)
+ * and near-child-first traversal with a robust slab test (Ize 2013). */
 #include "geom/bvh.h"
 
 #include <float.h>
@@ -114,7 +115,7 @@ static double bin_scale(const bbox *centroids, int axis)
 /* The items of a node sorted into bins along each axis with an extent. */
 typedef struct binning {
     int active[3];
-    double lo[3], scale[3];
+    double lo[3], scale[3], cost;
     bbox box[3][BVH_BINS];
     int count[3][BVH_BINS];
 } binning;
@@ -352,6 +353,227 @@ static void build_node(build_state *st, int node, int begin, int end, int depth,
     build_node(st, right, middle, end, depth + 1, &right_rb);
 }
 
+/* ---- the linear build (Lauterbach 2009, Karras 2012) ---- */
+
+/* The sort key of an item: the Morton code of its centroid's cell above
+ * its index, so that every key differs, ties in the code go by index
+ * and the result is the same on every platform. The index takes the
+ * low index_bits bits, the code the rest: three times cell_bits, at most
+ * 21 (2^21 cells an axis) and at least 11 (item_count < 2^30). */
+#define MORTON_MAX_CELL_BITS 21
+/* The least significant digit first radix sort of the keys, 11 bits a
+ * pass (Knuth, TAOCP vol. 3, 5.2.5, "radix sorting"). */
+#define RADIX_BITS 11
+#define RADIX_PASSES 6 /* 66 bits cover the key's 64 */
+#define RADIX_SIZE (1 << RADIX_BITS)
+
+/* The low 21 bits of x spread to every third bit (Karras 2012,
+ * "expandBits", widened to 64 bits). */
+static uint64_t spread_bits(uint64_t x)
+{
+    x &= 0x1fffff;
+    x = (x | x << 32) & UINT64_C(0x001f00000000ffff);
+    x = (x | x << 16) & UINT64_C(0x001f0000ff0000ff);
+    x = (x | x << 8) & UINT64_C(0x100f00f00f00f00f);
+    x = (x | x << 4) & UINT64_C(0x10c30c30c30c30c3);
+    x = (x | x << 2) & UINT64_C(0x1249249249249249);
+    return x;
+}
+
+/* A centroid coordinate's cell among `cells` across the root's centroid
+ * range; clamped before the conversion, as centroid_bin is. */
+static uint64_t morton_cell(double c, double lo, double scale, double cells)
+{
+    double f = (c - lo) * scale;
+    if (!(f > 0.0))
+        return 0;
+    return f >= cells - 1.0 ? (uint64_t)(cells - 1.0) : (uint64_t)f;
+}
+
+/* One scale for the three axes, from the largest extent: the cells are
+ * cubes (Lauterbach 2009 quantises in the bounding cube), so that a thin
+ * axis is split only as often as its extent warrants. */
+static double morton_scale(const bbox *centroids, double cells)
+{
+    vec3 d = vec3_sub(centroids->hi, centroids->lo);
+    double extent = larger(d.x, larger(d.y, d.z));
+    return extent > 0.0 ? cells / extent : 0.0;
+}
+
+/* Sorts keys[] (all different); passes whose digit is the same in every
+ * key are skipped. */
+static int radix_sort(uint64_t *keys, int count)
+{
+    uint64_t *spare = rl_malloc_array((size_t)count, sizeof *spare), *from = keys, *to = spare, *swap;
+    int(*histogram)[RADIX_SIZE] = rl_malloc_array(RADIX_PASSES, sizeof *histogram);
+    int pass, i;
+    if (!spare || !histogram) {
+        free(spare);
+        free(histogram);
+        return -1;
+    }
+    memset(histogram, 0, RADIX_PASSES * sizeof *histogram);
+    for (i = 0; i < count; i++)
+        for (pass = 0; pass < RADIX_PASSES; pass++)
+            histogram[pass][(keys[i] >> (pass * RADIX_BITS)) & (RADIX_SIZE - 1)]++;
+    for (pass = 0; pass < RADIX_PASSES; pass++) {
+        int *h = histogram[pass], digit, sum = 0, shift = pass * RADIX_BITS;
+        if (h[(keys[0] >> shift) & (RADIX_SIZE - 1)] == count)
+            continue; /* every key has this digit */
+        for (digit = 0; digit < RADIX_SIZE; digit++) {
+            int n = h[digit];
+            h[digit] = sum;
+            sum += n;
+        }
+        for (i = 0; i < count; i++)
+            to[h[(from[i] >> shift) & (RADIX_SIZE - 1)]++] = from[i];
+        swap = from, from = to, to = swap;
+    }
+    if (from != keys)
+        memcpy(keys, from, (size_t)count * sizeof *keys);
+    free(spare);
+    free(histogram);
+    return 0;
+}
+
+/* Puts boxes[] in the order of order[] (boxes[i] becomes the box of item
+ * order[i]), one cycle of the permutation at a time; done[] marks the
+ * positions already written. */
+static int permute_boxes(bbox *boxes, const int *order, int count)
+{
+    unsigned char *done = calloc((size_t)count, 1);
+    int i;
+    if (!done)
+        return -1;
+    for (i = 0; i < count; i++) {
+        bbox first;
+        int j = i;
+        if (done[i])
+            continue;
+        first = boxes[i];
+        while (order[j] != i) {
+            boxes[j] = boxes[order[j]];
+            done[j] = 1;
+            j = order[j];
+        }
+        boxes[j] = first;
+        done[j] = 1;
+    }
+    free(done);
+    return 0;
+}
+
+/* The highest set bit of a nonzero x. */
+static int highest_bit(uint64_t x)
+{
+    int bit = 0, step;
+    for (step = 32; step > 0; step /= 2)
+        if (x >> (bit + step) != 0)
+            bit += step;
+    return bit;
+}
+
+/* Builds node over the sorted items [begin, end) and returns its box:
+ * split where the highest bit in which the node's first and last keys
+ * differ changes (Karras 2012, 4). Every split uses up a bit of the 64, so
+ * the depth stays within 64 levels (below BVH_MAX_DEPTH). *cost receives
+ * the SAH cost of the subtree times its box's area (MacDonald and Booth,
+ * "Heuristics for ray tracing using space subdivision", 1990); a subtree
+ * of at most max_leaf_items items that would cost more than one leaf is
+ * collapsed into it (Karras and Aila, "Fast Parallel Construction of
+ * High-Quality Bounding Volume Hierarchies", 2013, 4.3): its nodes are the
+ * last ones made, so dropping them is a matter of the count. */
+static bbox build_linear_node(build_state *st, const uint64_t *keys, int node, int begin, int end, int depth,
+                              double *cost)
+{
+    bbox box, right_box;
+    double area, left_cost, right_cost, leaf_cost;
+    int middle, left, right, count = end - begin;
+    if (depth > st->depth)
+        st->depth = depth;
+    if (count == 1) {
+        box = st->boxes[begin];
+        make_leaf(st, node, begin, end, box);
+        *cost = st->options->intersection_cost * bbox_surface_area(box);
+        return box;
+    }
+    {
+        /* the keys share the bits above `bit`: the first one with it set */
+        int bit = highest_bit(keys[begin] ^ keys[end - 1]), lo = begin + 1, hi = end - 1;
+        while (lo < hi) {
+            int mid = lo + (hi - lo) / 2;
+            if ((keys[mid] >> bit) & 1)
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        middle = lo;
+    }
+    *cost = 0.0;
+    st->nodes[node].count = 0;
+    left = new_node(st); /* node + 1 */
+    if (left < 0)
+        return st->boxes[begin];
+    box = build_linear_node(st, keys, left, begin, middle, depth + 1, &left_cost);
+    right = new_node(st);
+    if (right < 0)
+        return box;
+    st->nodes[node].first = right;
+    right_box = build_linear_node(st, keys, right, middle, end, depth + 1, &right_cost);
+    box = finite_union(box, right_box);
+    bvh_node_set_box(&st->nodes[node], box);
+    area = bbox_surface_area(box);
+    *cost = st->options->traversal_cost * area + left_cost + right_cost;
+    leaf_cost = st->options->intersection_cost * count * area;
+    if (count <= st->options->max_leaf_items && leaf_cost <= *cost && !st->out_of_memory) {
+        st->node_count = node + 1;
+        make_leaf(st, node, begin, end, box);
+        *cost = leaf_cost;
+    }
+    return box;
+}
+
+/* The linear build into st (its order[] the identity); 0 or -1. */
+static int build_linear(build_state *st)
+{
+    int count = st->item_count, index_bits = 1, cell_bits, i;
+    uint64_t *keys = rl_malloc_array((size_t)count, sizeof *keys), index_mask;
+    bbox centroids = bbox_empty();
+    double cells, scale, cost;
+    if (!keys)
+        return -1;
+    while (index_bits < 31 && (1L << index_bits) < count)
+        index_bits++;
+    cell_bits = (64 - index_bits) / 3;
+    if (cell_bits > MORTON_MAX_CELL_BITS)
+        cell_bits = MORTON_MAX_CELL_BITS;
+    cells = (double)(UINT64_C(1) << cell_bits);
+    index_mask = (UINT64_C(1) << index_bits) - 1;
+    for (i = 0; i < count; i++)
+        centroids = finite_add_point(centroids, centroid_at(st, i));
+    scale = morton_scale(&centroids, cells);
+    for (i = 0; i < count; i++) {
+        vec3 c = centroid_at(st, i);
+        uint64_t code = spread_bits(morton_cell(c.x, centroids.lo.x, scale, cells)) << 2 |
+                        spread_bits(morton_cell(c.y, centroids.lo.y, scale, cells)) << 1 |
+                        spread_bits(morton_cell(c.z, centroids.lo.z, scale, cells));
+        keys[i] = code << index_bits | (uint64_t)i;
+    }
+    if (radix_sort(keys, count) != 0) {
+        free(keys);
+        return -1;
+    }
+    for (i = 0; i < count; i++)
+        st->order[i] = (int)(keys[i] & index_mask);
+    if (permute_boxes(st->boxes, st->order, count) != 0) {
+        free(keys);
+        return -1;
+    }
+    build_linear_node(st, keys, 0, 0, count, 0, &cost);
+    free(keys);
+    return st->out_of_memory ? -1 : 0;
+}
+
 int bvh_build_in_place(bvh *out, bbox *item_boxes, int item_count, const bvh_build_options *options)
 {
     build_state st;
@@ -381,8 +603,13 @@ int bvh_build_in_place(bvh *out, bbox *item_boxes, int item_count, const bvh_bui
         bvh_free(out);
         return -1;
     }
-    root = bounds_of_range(&st, 0, item_count);
-    build_node(&st, 0, 0, item_count, 0, &root);
+    if (options->linear_item_count > 0 && item_count >= options->linear_item_count) {
+        if (build_linear(&st) != 0)
+            st.out_of_memory = 1;
+    } else {
+        root = bounds_of_range(&st, 0, item_count);
+        build_node(&st, 0, 0, item_count, 0, &root);
+    }
     if (st.out_of_memory) {
         free(st.nodes);
         bvh_free(out);

@@ -46,7 +46,17 @@ typedef struct bvh_build_options {
     int max_leaf_items;       /* a leaf never holds more (unless all items coincide) */
     double traversal_cost;    /* SAH cost of visiting an inner node ... */
     double intersection_cost; /* ... relative to testing one item */
+    int linear_item_count;    /* from this many items on, the linear build (0: never) */
 } bvh_build_options;
+
+/* The linear build (Lauterbach et al., "Fast BVH Construction on GPUs",
+ * 2009; Karras, "Maximizing Parallelism in the Construction of BVHs,
+ * Octrees, and k-d Trees", 2012): the items sorted by the Morton codes of
+ * their centroids, each node split at the highest bit in which its codes
+ * differ. Several times faster than the SAH build, with a tree that costs
+ * rays somewhat more, so only meshes of at least this many items use it
+ * (docs/geometry-mesh.md, "Hierarchy"). */
+#define BVH_LINEAR_ITEM_COUNT 262144
 
 /* The tree is never deeper than this: below BVH_MEDIAN_DEPTH the builder
  * splits at the median, which halves the item count, so the depth stays

@@ -65,7 +65,7 @@ struct trianglelist_shape {
 /* How hard the hierarchy works: a box test costs about as much as a
  * triangle test in double precision, and leaves of up to 8 triangles keep
  * the node count (and memory) well under one node per triangle. */
-static const bvh_build_options mesh_bvh_options = {8, 2.0, 1.0};
+static const bvh_build_options mesh_bvh_options = {8, 2.0, 1.0, BVH_LINEAR_ITEM_COUNT};
 
 static trianglelist_shape *as_list(object *o) { return (trianglelist_shape *)o; }
 static const trianglelist_shape *as_const_list(const object *o) { return (const trianglelist_shape *)o; }

@@ -54,7 +54,7 @@ struct scene_geometry {
 
 /* Objects differ in cost, but a box test and a simple object test cost
  * about the same; small leaves suit scenes of simple shapes. */
-static const bvh_build_options world_bvh_options = {4, 1.0, 1.0};
+static const bvh_build_options world_bvh_options = {4, 1.0, 1.0, BVH_LINEAR_ITEM_COUNT};
 
 /* 4.8: the user's bounding volume "must surround the visible shape
  * fully", so the world may use its box as well: a bounded plane is then

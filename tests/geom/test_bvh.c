@@ -13,7 +13,13 @@
 /* ---- a hash-based generator: no rand(), same numbers everywhere ---------- */
 
 
-static const bvh_build_options test_options = {4, 1.0, 1.0};
+static const bvh_build_options test_options = {4, 1.0, 1.0, 0};
+/* The linear build for every count (its threshold 1). */
+static const bvh_build_options linear_options = {4, 1.0, 1.0, 1};
+
+/* The looped tests run each case with both builders. */
+static const bvh_build_options *const builders[] = {&test_options, &linear_options};
+#define BUILDER_COUNT 2
 
 /* ---- brute force --------------------------------------------------------- */
 
@@ -141,17 +147,15 @@ static void check_invariants(const bvh *tree, const bbox *boxes, int count, cons
 /* ---- against brute force --------------------------------------------------- */
 
 static const int brute_counts[] = {1, 2, 3, 10, 100, 1000, 20000};
+#define BRUTE_CASES ((int)(sizeof brute_counts / sizeof brute_counts[0]))
 
-START_TEST(test_nearest_matches_brute_force)
+/* The traversal finds the nearest box of random rays exactly as a loop
+ * over all of them does (ties to the lower index). */
+static void check_nearest_hits(const bvh *tree, const bbox *boxes, int count, draw *d, int rays)
 {
-    int count = brute_counts[_i], i, j, rays = (int)test_trials(2000, 200);
-    draw d = {100 + (uint64_t)count, 0};
-    bbox *boxes = random_boxes(count, &d);
-    bvh tree;
-    ck_assert_int_eq(bvh_build(&tree, boxes, count, &test_options), 0);
-    check_invariants(&tree, boxes, count, "random boxes");
+    int i, j;
     for (i = 0; i < rays; i++) {
-        ray r = random_ray(&d);
+        ray r = random_ray(d);
         double tmin = i % 3 ? 0.0 : 0.3, tmax = i % 5 ? INFINITY : 0.8, nearest = tmax, entry;
         int expected = -1, found;
         box_search s;
@@ -164,12 +168,23 @@ START_TEST(test_nearest_matches_brute_force)
         s.boxes = boxes;
         s.r = &r;
         s.nearest_item = -1;
-        found = bvh_traverse(&tree, &r, tmin, tmax, test_box_item, &s);
+        found = bvh_traverse(tree, &r, tmin, tmax, test_box_item, &s);
         ck_assert_msg(found == (expected >= 0), "%d boxes, ray %d: found %d, brute force %d", count, i, found,
                       expected >= 0);
         ck_assert_msg(s.nearest_item == expected, "%d boxes, ray %d: nearest item %d, brute force %d", count, i,
                       s.nearest_item, expected);
     }
+}
+
+START_TEST(test_nearest_matches_brute_force)
+{
+    int count = brute_counts[_i % BRUTE_CASES];
+    draw d = {100 + (uint64_t)count, 0};
+    bbox *boxes = random_boxes(count, &d);
+    bvh tree;
+    ck_assert_int_eq(bvh_build(&tree, boxes, count, builders[_i / BRUTE_CASES]), 0);
+    check_invariants(&tree, boxes, count, _i / BRUTE_CASES ? "random boxes, linear" : "random boxes");
+    check_nearest_hits(&tree, boxes, count, &d, (int)test_trials(2000, 200));
     bvh_free(&tree);
     free(boxes);
 }
@@ -251,9 +266,11 @@ static bbox awkward_box(awkward_kind kind, int i)
     }
 }
 
+#define AWKWARD_CASES ((int)(sizeof awkward_cases / sizeof awkward_cases[0]))
+
 START_TEST(test_awkward_inputs_stay_shallow_and_correct)
 {
-    const awkward_case *c = &awkward_cases[_i];
+    const awkward_case *c = &awkward_cases[_i % AWKWARD_CASES];
     bbox *boxes = calloc((size_t)c->count, sizeof *boxes);
     char *visited = calloc((size_t)c->count, 1);
     bvh tree;
@@ -262,7 +279,7 @@ START_TEST(test_awkward_inputs_stay_shallow_and_correct)
     int i;
     for (i = 0; i < c->count; i++)
         boxes[i] = awkward_box(c->kind, i);
-    ck_assert_int_eq(bvh_build(&tree, boxes, c->count, &test_options), 0);
+    ck_assert_int_eq(bvh_build(&tree, boxes, c->count, builders[_i / AWKWARD_CASES]), 0);
     check_invariants(&tree, boxes, c->count, c->name);
     /* A ray along the x axis meets every one of these boxes (their
      * boundaries included): all must be reached. */
@@ -301,14 +318,14 @@ END_TEST
 
 /* The in-place build makes the same tree as the copying one, and leaves the
  * boxes in leaf order. */
-static void check_in_place(const bbox *boxes, int count, const char *name)
+static void check_in_place(const bbox *boxes, int count, const char *name, const bvh_build_options *options)
 {
     bbox *sorted = malloc((size_t)count * sizeof *sorted);
     bvh copied, in_place;
     int i;
     memcpy(sorted, boxes, (size_t)count * sizeof *sorted);
-    ck_assert_int_eq(bvh_build(&copied, boxes, count, &test_options), 0);
-    ck_assert_int_eq(bvh_build_in_place(&in_place, sorted, count, &test_options), 0);
+    ck_assert_int_eq(bvh_build(&copied, boxes, count, options), 0);
+    ck_assert_int_eq(bvh_build_in_place(&in_place, sorted, count, options), 0);
     ck_assert_msg(copied.node_count == in_place.node_count && copied.depth == in_place.depth,
                   "'%s': %d nodes, depth %d against %d, %d", name, copied.node_count, copied.depth,
                   in_place.node_count, in_place.depth);
@@ -329,14 +346,16 @@ START_TEST(test_in_place_build_is_the_same_tree)
     draw d = {31, 0};
     bbox *boxes = random_boxes(3000, &d);
     bbox *awkward = malloc(1000 * sizeof *awkward);
-    int k, i;
-    check_in_place(boxes, 3000, "random boxes");
-    check_in_place(boxes, 7, "seven random boxes");
-    for (k = 0; k < (int)(sizeof awkward_cases / sizeof awkward_cases[0]); k++) {
-        int count = awkward_cases[k].count < 1000 ? awkward_cases[k].count : 1000;
-        for (i = 0; i < count; i++)
-            awkward[i] = awkward_box(awkward_cases[k].kind, i);
-        check_in_place(awkward, count, awkward_cases[k].name);
+    int k, i, b;
+    for (b = 0; b < BUILDER_COUNT; b++) {
+        check_in_place(boxes, 3000, "random boxes", builders[b]);
+        check_in_place(boxes, 7, "seven random boxes", builders[b]);
+        for (k = 0; k < AWKWARD_CASES; k++) {
+            int count = awkward_cases[k].count < 1000 ? awkward_cases[k].count : 1000;
+            for (i = 0; i < count; i++)
+                awkward[i] = awkward_box(awkward_cases[k].kind, i);
+            check_in_place(awkward, count, awkward_cases[k].name, builders[b]);
+        }
     }
     free(awkward);
     free(boxes);
@@ -380,7 +399,7 @@ static int check_pairs_below(const bvh *tree, int node, const bvh_pair_node *pai
 
 START_TEST(test_pair_nodes_follow_the_tree)
 {
-    int count = _i == 0 ? 1 : _i == 1 ? 5 : 3000;
+    int count = _i % 3 == 0 ? 1 : _i % 3 == 1 ? 5 : 3000;
     draw d = {57, 0};
     bbox *boxes = random_boxes(count, &d);
     bvh tree;
@@ -388,7 +407,7 @@ START_TEST(test_pair_nodes_follow_the_tree)
     bvh_float_pair_node *floats;
     bvh_root root, float_root;
     int next_pair = 0, leaves = 0, i;
-    ck_assert_int_eq(bvh_build(&tree, boxes, count, &test_options), 0);
+    ck_assert_int_eq(bvh_build(&tree, boxes, count, builders[_i / 3]), 0);
     ck_assert_int_eq(bvh_make_pairs(&tree, &pairs, &root), 0);
     ck_assert_int_eq(bvh_make_float_pairs(&tree, &floats, &float_root), 0);
     ck_assert(memcmp(root.bounds, tree.nodes[0].bounds, sizeof root.bounds) == 0);
@@ -403,6 +422,96 @@ START_TEST(test_pair_nodes_follow_the_tree)
     free(floats);
     bvh_free(&tree);
     free(boxes);
+}
+END_TEST
+
+/* ---- the linear build ---------------------------------------------------- */
+
+static int same_tree(const bvh *a, const bvh *b)
+{
+    return a->node_count == b->node_count && a->item_count == b->item_count && a->depth == b->depth &&
+           memcmp(a->nodes, b->nodes, (size_t)a->node_count * sizeof *a->nodes) == 0 &&
+           memcmp(a->order, b->order, (size_t)a->item_count * sizeof *a->order) == 0;
+}
+
+/* Below linear_item_count the SAH tree, byte for byte; from it the linear
+ * one, valid, exact for rays and the same on every build. */
+START_TEST(test_linear_build_from_the_threshold)
+{
+    const int count = 10000;
+    const bvh_build_options from_count = {4, 1.0, 1.0, 10000};
+    draw d = {77, 0};
+    bbox *boxes = random_boxes(count, &d);
+    bvh below, sah_below, linear, again, everywhere, sah;
+    ck_assert_int_eq(bvh_build(&below, boxes, count - 1, &from_count), 0);
+    ck_assert_int_eq(bvh_build(&sah_below, boxes, count - 1, &test_options), 0);
+    ck_assert_msg(same_tree(&below, &sah_below), "one item below the threshold: not the SAH tree");
+    ck_assert_int_eq(bvh_build(&linear, boxes, count, &from_count), 0);
+    ck_assert_int_eq(bvh_build(&again, boxes, count, &from_count), 0);
+    ck_assert_int_eq(bvh_build(&everywhere, boxes, count, &linear_options), 0);
+    ck_assert_int_eq(bvh_build(&sah, boxes, count, &test_options), 0);
+    ck_assert_msg(same_tree(&linear, &again), "two linear builds differ");
+    ck_assert_msg(same_tree(&linear, &everywhere), "the linear tree depends on the threshold");
+    ck_assert_msg(!same_tree(&linear, &sah), "at the threshold: still the SAH tree");
+    check_invariants(&linear, boxes, count, "10000 random boxes, linear");
+    ck_assert_msg(linear.depth <= 64, "linear depth %d", linear.depth);
+    check_nearest_hits(&linear, boxes, count, &d, (int)test_trials(1000, 100));
+    bvh_free(&below);
+    bvh_free(&sah_below);
+    bvh_free(&linear);
+    bvh_free(&again);
+    bvh_free(&everywhere);
+    bvh_free(&sah);
+    free(boxes);
+}
+END_TEST
+
+static void check_node(const bvh *tree, int node, double lo_x, double hi_x, int first, int count)
+{
+    const bvh_node *n = &tree->nodes[node];
+    ck_assert_msg(n->bounds[0][0] == lo_x && n->bounds[1][0] == hi_x && n->bounds[0][1] == 0.0 &&
+                      n->bounds[1][1] == 1.0 && n->bounds[0][2] == 0.0 && n->bounds[1][2] == 1.0,
+                  "node %d: x from %g to %g, expected %g to %g", node, n->bounds[0][0], n->bounds[1][0], lo_x, hi_x);
+    ck_assert_msg(n->first == first && n->count == count, "node %d: first %d, count %d; expected %d, %d", node,
+                  n->first, n->count, first, count);
+}
+
+/* Four unit cubes in a row along x: the top bit of the x cells splits them
+ * two and two, then each pair is split; with leaves of up to four items
+ * the SAH costs (traversal 1: the pairs are leaves, cost 20 against 22 of
+ * two nodes, and the root splits, 58 against 72; traversal 10: all one
+ * leaf, 72 against 220) decide what is collapsed. */
+START_TEST(test_linear_build_of_four_boxes)
+{
+    const bvh_build_options singles = {1, 1.0, 1.0, 1}, pairs = {4, 1.0, 1.0, 1}, one_leaf = {4, 10.0, 1.0, 1};
+    bbox boxes[4];
+    bvh tree;
+    int i;
+    for (i = 0; i < 4; i++)
+        boxes[i] = bbox_make(vec3_make(i, 0, 0), vec3_make(i + 1, 1, 1));
+    ck_assert_int_eq(bvh_build(&tree, boxes, 4, &singles), 0);
+    ck_assert_int_eq(tree.node_count, 7);
+    ck_assert_int_eq(tree.depth, 2);
+    check_node(&tree, 0, 0, 4, 4, 0);
+    check_node(&tree, 1, 0, 2, 3, 0);
+    check_node(&tree, 2, 0, 1, 0, 1);
+    check_node(&tree, 3, 1, 2, 1, 1);
+    check_node(&tree, 4, 2, 4, 6, 0);
+    check_node(&tree, 5, 2, 3, 2, 1);
+    check_node(&tree, 6, 3, 4, 3, 1);
+    for (i = 0; i < 4; i++)
+        ck_assert_int_eq(tree.order[i], i);
+    bvh_free(&tree);
+    ck_assert_int_eq(bvh_build(&tree, boxes, 4, &pairs), 0);
+    ck_assert_int_eq(tree.node_count, 3);
+    check_node(&tree, 0, 0, 4, 2, 0);
+    check_node(&tree, 1, 0, 2, 0, 2);
+    check_node(&tree, 2, 2, 4, 2, 2);
+    bvh_free(&tree);
+    ck_assert_int_eq(bvh_build(&tree, boxes, 4, &one_leaf), 0);
+    ck_assert_int_eq(tree.node_count, 1);
+    check_node(&tree, 0, 0, 4, 0, 4);
+    bvh_free(&tree);
 }
 END_TEST
 
@@ -475,13 +584,14 @@ Suite *suite_bvh(void)
 {
     Suite *s = suite_create("bvh");
     TCase *tc = tcase_create("core");
-    tcase_add_loop_test(tc, test_nearest_matches_brute_force, 0, (int)(sizeof brute_counts / sizeof brute_counts[0]));
+    tcase_add_loop_test(tc, test_nearest_matches_brute_force, 0, BRUTE_CASES * BUILDER_COUNT);
     tcase_add_test(tc, test_every_reachable_item_is_visited);
-    tcase_add_loop_test(tc, test_awkward_inputs_stay_shallow_and_correct, 0,
-                        (int)(sizeof awkward_cases / sizeof awkward_cases[0]));
+    tcase_add_loop_test(tc, test_awkward_inputs_stay_shallow_and_correct, 0, AWKWARD_CASES * BUILDER_COUNT);
     tcase_add_test(tc, test_empty_tree);
     tcase_add_test(tc, test_in_place_build_is_the_same_tree);
-    tcase_add_loop_test(tc, test_pair_nodes_follow_the_tree, 0, 3);
+    tcase_add_loop_test(tc, test_pair_nodes_follow_the_tree, 0, 3 * BUILDER_COUNT);
+    tcase_add_test(tc, test_linear_build_from_the_threshold);
+    tcase_add_test(tc, test_linear_build_of_four_boxes);
     tcase_add_loop_test(tc, test_slab_cases, 0, (int)(sizeof slab_cases / sizeof slab_cases[0]));
     tcase_add_test(tc, test_flat_box);
     suite_add_tcase(s, tc);
