@@ -497,6 +497,20 @@ static bbox build_linear_node(build_state *st, const uint64_t *keys, int node, i
         *cost = st->options->intersection_cost * bbox_surface_area(box);
         return box;
     }
+    if (count == 2 && st->options->max_leaf_items >= 2) {
+        /* The costs the general case below would find, without making
+         * the two leaves it would then drop. */
+        double first_cost = st->options->intersection_cost * bbox_surface_area(st->boxes[begin]);
+        double second_cost = st->options->intersection_cost * bbox_surface_area(st->boxes[begin + 1]);
+        box = finite_union(st->boxes[begin], st->boxes[begin + 1]);
+        area = bbox_surface_area(box);
+        leaf_cost = st->options->intersection_cost * count * area;
+        if (leaf_cost <= st->options->traversal_cost * area + first_cost + second_cost) {
+            make_leaf(st, node, begin, end, box);
+            *cost = leaf_cost;
+            return box;
+        }
+    }
     {
         /* the keys share the bits above `bit`: the first one with it set */
         int bit = highest_bit(keys[begin] ^ keys[end - 1]), lo = begin + 1, hi = end - 1;
