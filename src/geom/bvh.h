@@ -54,8 +54,8 @@ typedef struct bvh_build_options {
  * Octrees, and k-d Trees", 2012): the items sorted by the Morton codes of
  * their centroids, each node split at the highest bit in which its codes
  * differ. Several times faster than the SAH build, with a tree that costs
- * rays somewhat more, so only meshes of at least this many items use it
- * (docs/geometry-mesh.md, "Hierarchy"). */
+ * rays somewhat more, so only trees of at least this many items use it
+ * (docs/geometry-mesh.md, "The bounding volume hierarchy"). */
 #define BVH_LINEAR_ITEM_COUNT 262144
 
 /* The tree is never deeper than this: below BVH_MEDIAN_DEPTH the builder
