@@ -35,6 +35,9 @@
  * bytes of pixels (but always a block a worker and one more). */
 #define JOBS_WINDOW_BYTES (64L * 1024 * 1024)
 #define JOBS_ERROR_MAX 1024
+/* How often a worker without a progress line to feed still tells its
+ * parent how far it is, to learn whether the parent is alive. */
+#define JOBS_LIVENESS_SECONDS 0.25
 
 enum { MESSAGE_ROW = 1, MESSAGE_ERROR = 2, MESSAGE_PIXELS = 3 };
 
@@ -61,8 +64,12 @@ typedef struct worker_args {
     int number;      /* in the order started */
     int crash_after; /* the test hook: abort after sending this many rows; -1 never */
     int rows_sent;
-    /* Pixels of the row being traced, sent every pixel_interval seconds
-     * (< 0: never); the clock is read every `stride` pixels. */
+    /* Pixels of the row being traced, sent every pixel_interval seconds;
+     * the clock is read every `stride` pixels. Sent without a progress
+     * line too (every JOBS_LIVENESS_SECONDS, the parent ignoring them): a
+     * report that cannot be sent tells the worker that its parent is
+     * gone, within a fraction of a second rather than at the end of a row
+     * that may take minutes. */
     double pixel_interval, last_report, last_checked;
     int stride, countdown;
     platform_link *parent;
@@ -152,7 +159,9 @@ static void worker_pixel(void *user, int y, int x)
     m.kind = MESSAGE_PIXELS;
     m.y = y;
     m.top_count = x + 1;
-    (void)platform_link_write(a->parent, &m, sizeof m);
+    if (platform_link_write(a->parent, &m, sizeof m) != 0)
+        _Exit(0); /* the parent is gone (process.h): no one to render for; _Exit
+                   * runs no atexit handler of the parent's */
 }
 
 /* Renders each block the parent deals (its number, an int) until the
@@ -165,7 +174,7 @@ static int worker_main(void *user, platform_link *parent)
      * reach it anyway, it would say nothing. */
     platform_interrupt_set_notice(0);
     render_ctx_record_top_lines(a->ctx);
-    render_ctx_set_pixel_hook(a->ctx, a->pixel_interval >= 0.0 ? worker_pixel : NULL, a);
+    render_ctx_set_pixel_hook(a->ctx, worker_pixel, a);
     a->parent = parent;
     a->stride = a->countdown = 1;
     a->last_report = a->last_checked = platform_seconds();
@@ -226,6 +235,7 @@ struct jobs {
 
     int kill_number, kill_after_rows; /* the test hook (RAYLAB_TEST_KILL_WORKER) */
     jobs_pixel_sink pixels;
+    int pixels_wanted; /* a progress line: hand the reports on */
     void *pixels_user;
 };
 
@@ -399,7 +409,8 @@ jobs *jobs_start(render_ctx *ctx, unsigned char *row, int width, int first_row, 
     j->args.first_row = first_row;
     j->args.row_end = row_end;
     j->args.block_rows = block_rows > 0 ? block_rows : choose_block_rows(row_end - first_row, processes);
-    j->args.pixel_interval = pixel_interval;
+    j->args.pixel_interval = pixel_interval >= 0.0 ? pixel_interval : JOBS_LIVENESS_SECONDS;
+    j->pixels_wanted = pixel_interval >= 0.0;
     j->block_count = (int)(((long)row_end - first_row + j->args.block_rows - 1) / j->args.block_rows);
     j->next_row = first_row;
     if (processes > j->block_count)
@@ -569,7 +580,7 @@ static int receive(jobs *j, int i, rl_error *err)
         return worker_failed(w, &m, (char *)j->discard, err);
     if (m.kind == MESSAGE_PIXELS) {
         /* only the row the progress line waits for */
-        if (j->pixels && m.y == j->next_row && m.top_count > 0 && m.top_count <= j->args.width)
+        if (j->pixels && j->pixels_wanted && m.y == j->next_row && m.top_count > 0 && m.top_count <= j->args.width)
             j->pixels(j->pixels_user, m.y, (int)m.top_count - 1);
         return 0;
     }

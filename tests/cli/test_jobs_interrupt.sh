@@ -126,7 +126,8 @@ renderers() {
 }
 
 # wait_gone OUTPUT TAG: every process rendering OUTPUT ends (they notice the
-# parent's pipe closed after the row they are tracing).
+# parent's stream closed at their next report of pixels; a minute is a hang
+# guard).
 wait_gone() {
   i=0
   while [ -n "$(renderers "$1")" ]; do
