@@ -552,7 +552,7 @@ static int build_linear(build_state *st)
 {
     int count = st->item_count, index_bits = 1, cell_bits, i;
     uint64_t *keys = rl_malloc_array((size_t)count, sizeof *keys), index_mask;
-    bbox centroids = bbox_empty();
+    bbox centroids;
     double cells, scale, cost;
     if (!keys)
         return -1;
@@ -563,8 +563,7 @@ static int build_linear(build_state *st)
         cell_bits = MORTON_MAX_CELL_BITS;
     cells = (double)(UINT64_C(1) << cell_bits);
     index_mask = (UINT64_C(1) << index_bits) - 1;
-    for (i = 0; i < count; i++)
-        centroids = finite_add_point(centroids, centroid_at(st, i));
+    centroids = bounds_of_range(st, 0, count).centroids;
     scale = morton_scale(&centroids, cells);
     for (i = 0; i < count; i++) {
         vec3 c = centroid_at(st, i);
