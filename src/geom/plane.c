@@ -11,13 +11,9 @@ static int plane_intersect(const object *o, const ray *r, double tmin, double tm
 {
     const plane_shape *p = (const plane_shape *)o;
     ray local = ray_to_local(o, r);
-    double along = vec3_dot(p->normal, local.direction);
     double t;
     (void)ctx;
-    if (along == 0.0)
-        return 0;
-    t = (p->offset - vec3_dot(p->normal, local.origin)) / along;
-    if (!(t > tmin && t < tmax))
+    if (!plane_ray_hit(p->normal, p->offset, local.origin, local.direction, tmin, tmax, &t))
         return 0;
     *out = hit_make(o, t, 0);
     return 1;

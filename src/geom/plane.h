@@ -17,4 +17,18 @@ extern const shape_ops plane_ops;
 /* normal must be non-zero; it is normalised. */
 object *plane_new(vec3 normal, double offset);
 
+/* Where the ray origin + t * direction meets the plane normal . p = offset,
+ * in the plane's own space: the whole of a plane's intersection test, here
+ * so that the world can run it on its own copy of an untransformed plane
+ * with the same arithmetic. 0 when parallel or outside tmin < t < tmax. */
+static inline int plane_ray_hit(vec3 normal, double offset, vec3 origin, vec3 direction, double tmin, double tmax,
+                                double *t)
+{
+    double along = vec3_dot(normal, direction);
+    if (along == 0.0)
+        return 0;
+    *t = (offset - vec3_dot(normal, origin)) / along;
+    return *t > tmin && *t < tmax;
+}
+
 #endif

@@ -11,6 +11,7 @@
 
 #include "geom/bvh.h"
 #include "geom/csg.h"
+#include "geom/plane.h"
 #include "geom/sphere.h"
 #include "util/fp.h"
 #include "util/grow.h"
@@ -24,17 +25,25 @@ typedef enum shadow_kind {
     SHADOW_FILTERS /* a shadow-casting surface has a filter: its colour multiplies */
 } shadow_kind;
 
+/* How the world tests an entry: a plain sphere or plane (untransformed, not
+ * inverted, no bounding volume of the user's) from the entry's own copy of
+ * its data, with the very arithmetic of sphere.c and plane.c; anything else
+ * through object_intersect. */
+typedef enum entry_test {
+    ENTRY_OBJECT,
+    ENTRY_SPHERE, /* vector: the centre, scalar: the radius */
+    ENTRY_PLANE   /* vector: the unit normal, scalar: the offset */
+} entry_test;
+
 /* An object with its place in the file, which breaks ties, and what the
- * traversal needs of it. A plain sphere (untransformed, not inverted, no
- * bounding volume of the user's) is tested from the entry's own copy of its
- * centre and radius, with the very arithmetic of sphere.c. */
+ * traversal needs of it. */
 typedef struct world_entry {
     const object *object;
     int rank;
     unsigned char shadow; /* a shadow_kind */
-    unsigned char sphere; /* a plain sphere */
-    vec3 centre;
-    double radius;
+    unsigned char test;   /* an entry_test */
+    vec3 vector;
+    double scalar;
 } world_entry;
 
 struct scene_geometry {
@@ -132,11 +141,18 @@ static world_entry make_entry(const object *o, int rank)
     e.object = o;
     e.rank = rank;
     e.shadow = (unsigned char)shadow_kind_of(o);
-    if (o->ops == &sphere_ops && o->xf.is_identity && !o->inverted && !o->bounding) {
+    if (!o->xf.is_identity || o->inverted || o->bounding)
+        return e;
+    if (o->ops == &sphere_ops) {
         const sphere_shape *sphere = (const sphere_shape *)o;
-        e.sphere = 1;
-        e.centre = sphere->centre;
-        e.radius = sphere->radius;
+        e.test = ENTRY_SPHERE;
+        e.vector = sphere->centre;
+        e.scalar = sphere->radius;
+    } else if (o->ops == &plane_ops) {
+        const plane_shape *plane = (const plane_shape *)o;
+        e.test = ENTRY_PLANE;
+        e.vector = plane->normal;
+        e.scalar = plane->offset;
     }
     return e;
 }
@@ -285,16 +301,27 @@ typedef struct world_search {
     int best_rank, found;
 } world_search;
 
-/* Does the entry's object meet the ray with tmin < t < tmax? A plain sphere
- * is tested here (sphere_ray_nearest, as sphere.c tests it), anything else
- * through object_intersect. */
+/* Is there a hit with tmin < t < tmax on a plain sphere or plane (as
+ * sphere.c and plane.c find it; counted as theirs)? Inline, so that the
+ * callers' loops keep the sphere test, the common case, in line. */
+static inline int entry_hits_plain(const world_entry *e, const ray *r, double tmin, double tmax, double *t,
+                                   geom_ctx *ctx)
+{
+    if (e->test == ENTRY_SPHERE) {
+        ctx->tests[SHAPE_SPHERE]++;
+        return sphere_ray_nearest(vec3_sub(r->origin, e->vector), r->direction, e->scalar, tmin, tmax, t);
+    }
+    ctx->tests[SHAPE_PLANE]++;
+    return plane_ray_hit(e->vector, e->scalar, r->origin, r->direction, tmin, tmax, t);
+}
+
+/* Does the entry's object meet the ray with tmin < t < tmax? */
 static int entry_intersect(const world_entry *e, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
 {
     double t;
-    if (!e->sphere)
+    if (e->test == ENTRY_OBJECT)
         return object_intersect(e->object, r, tmin, tmax, out, ctx);
-    ctx->tests[SHAPE_SPHERE]++;
-    if (!sphere_ray_nearest(vec3_sub(r->origin, e->centre), r->direction, e->radius, tmin, tmax, &t))
+    if (!entry_hits_plain(e, r, tmin, tmax, &t, ctx))
         return 0;
     *out = hit_make(e->object, t, 0);
     return 1;
@@ -446,10 +473,8 @@ static int blocks(transmission_search *ts, const world_entry *e)
 {
     hit h;
     double t;
-    if (e->sphere) {
-        ts->ctx->tests[SHAPE_SPHERE]++;
-        if (!sphere_ray_nearest(vec3_sub(ts->r->origin, e->centre), ts->r->direction, e->radius, ts->tmin, ts->tmax,
-                                &t))
+    if (e->test != ENTRY_OBJECT) {
+        if (!entry_hits_plain(e, ts->r, ts->tmin, ts->tmax, &t, ts->ctx))
             return 0;
     } else if (!object_occludes(e->object, ts->r, ts->tmin, ts->tmax, &h, ts->ctx)) {
         return 0;
@@ -464,14 +489,14 @@ static int blocks(transmission_search *ts, const world_entry *e)
  * once), and multiplies the filter in at each. */
 static int filter_through_sphere(transmission_search *ts, const world_entry *e)
 {
-    vec3 oc = vec3_sub(ts->r->origin, e->centre);
+    vec3 oc = vec3_sub(ts->r->origin, e->vector);
     const rgb filter = e->object->texture->filter;
     double t0, t1;
     int crossings = 0, i;
     ts->ctx->tests[SHAPE_SPHERE]++;
-    if (ts->tmin >= 0.0 && vec3_dot(oc, ts->r->direction) > 0.0 && vec3_dot(oc, oc) > e->radius * e->radius)
+    if (ts->tmin >= 0.0 && vec3_dot(oc, ts->r->direction) > 0.0 && vec3_dot(oc, oc) > e->scalar * e->scalar)
         return 0;
-    if (!sphere_line_chord(oc, ts->r->direction, e->radius, &t0, &t1))
+    if (!sphere_line_chord(oc, ts->r->direction, e->scalar, &t0, &t1))
         return 0;
     if (t0 > ts->tmin && t0 < ts->tmax)
         crossings++;
@@ -494,7 +519,7 @@ static int filter_through_entry(transmission_search *ts, const world_entry *e)
         return 0;
     if (e->shadow == SHADOW_BLOCKS)
         return blocks(ts, e);
-    if (e->sphere && e->object->texture)
+    if (e->test == ENTRY_SPHERE && e->object->texture)
         return filter_through_sphere(ts, e);
     return filter_through_object(ts, e->object);
 }
