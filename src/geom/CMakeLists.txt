@@ -15,4 +15,5 @@ target_sources(raylab_core PRIVATE
   cone.c
   csg.c
   bvh.c
+  light_buffer.c
   world.c)

@@ -11,6 +11,7 @@
 
 #include "geom/bvh.h"
 #include "geom/csg.h"
+#include "geom/light_buffer.h"
 #include "geom/plane.h"
 #include "geom/sphere.h"
 #include "util/fp.h"
@@ -58,6 +59,10 @@ struct scene_geometry {
      * filters multiply in the same order (the same roundings) as always.
      * Otherwise the product is a single object's, and any order will do. */
     int ordered_shadows;
+    /* One per light (NULL for soft lights and when there is none to build):
+     * the shadow rays of a point light test the objects of one cell. */
+    light_buffer **light_buffers;
+    int light_count;
     world_stats stats;
 };
 
@@ -102,6 +107,12 @@ void scene_geometry_free(scene_geometry *g)
     free(g->bounded);
     free(g->unbounded);
     free(g->pairs);
+    if (g->light_buffers) {
+        int i;
+        for (i = 0; i < g->light_count; i++)
+            light_buffer_free(g->light_buffers[i]);
+        free(g->light_buffers);
+    }
     free(g);
 }
 
@@ -236,6 +247,36 @@ static void count_filters(scene_geometry *g)
     g->ordered_shadows = filtering >= 2;
 }
 
+/* 4.10.3: a light with softness 0 or no size is a point; its shadow rays
+ * all end at its location. */
+static int is_point_light(const light *l) { return l->softness == 0 || l->size <= 0.0; }
+
+/* The light buffers of the point lights, over the bounded entries (boxes
+ * in their order). Only where any order of the shadow tests gives the same
+ * answer (at most one object filters light); a light whose buffer cannot
+ * be built keeps the hierarchy, which is always right. */
+static int build_light_buffers(const scene *s, scene_geometry *g, const bbox *boxes)
+{
+    unsigned char *casts;
+    int i;
+    if (g->ordered_shadows || g->bounded_count == 0 || s->light_count == 0)
+        return 0;
+    g->light_buffers = calloc((size_t)s->light_count, sizeof *g->light_buffers);
+    casts = rl_malloc_array((size_t)g->bounded_count, sizeof *casts);
+    if (!g->light_buffers || !casts) {
+        free(casts);
+        return -1;
+    }
+    g->light_count = s->light_count;
+    for (i = 0; i < g->bounded_count; i++)
+        casts[i] = g->bounded[i].shadow != SHADOW_NONE;
+    for (i = 0; i < s->light_count; i++)
+        if (is_point_light(&s->lights[i]))
+            g->light_buffers[i] = light_buffer_build(s->lights[i].location, boxes, casts, g->bounded_count);
+    free(casts);
+    return 0;
+}
+
 static int build_world(scene *s, scene_geometry *g, const world_options *options, rl_diagnostics *diag, rl_error *err)
 {
     bbox *boxes = rl_malloc_array((size_t)s->object_count, sizeof *boxes);
@@ -254,6 +295,8 @@ static int build_world(scene *s, scene_geometry *g, const world_options *options
             bvh_free(&tree);
         }
         count_filters(g);
+        if (status == 0 && options->use_hierarchy)
+            status = build_light_buffers(s, g, boxes);
         if (status != 0)
             rl_error_set(err, srcloc_file(s->file), "out of memory building the hierarchy of %d objects",
                          g->bounded_count);
@@ -469,7 +512,7 @@ static int filter_through_object(transmission_search *ts, const object *o)
 
 /* Any hit of an opaque object makes black: filter_through_object's answer
  * without looking for the nearest. */
-static int blocks(transmission_search *ts, const world_entry *e)
+static inline int blocks(transmission_search *ts, const world_entry *e)
 {
     hit h;
     double t;
@@ -513,7 +556,7 @@ static int filter_through_sphere(transmission_search *ts, const world_entry *e)
 }
 
 /* One entry's part of the transmission; 1 when the light is black. */
-static int filter_through_entry(transmission_search *ts, const world_entry *e)
+static inline int filter_through_entry(transmission_search *ts, const world_entry *e)
 {
     if (e->shadow == SHADOW_NONE)
         return 0;
@@ -624,6 +667,40 @@ static void transmit_hierarchy(const scene_geometry *g, transmission_search *ts)
         transmit_in_order(g, ts, &pr, g->root.child);
     else
         transmit_any_order(g, ts, &pr, g->root.child);
+}
+
+/* The cell's objects, in the order of the hierarchy's leaves; 1 when black. */
+static int transmit_cell(const scene_geometry *g, transmission_search *ts, const uint32_t *items, uint32_t count)
+{
+    uint32_t i;
+    for (i = 0; i < count; i++)
+        if (filter_through_entry(ts, &g->bounded[items[i]]))
+            return 1;
+    return 0;
+}
+
+rgb scene_light_transmission(const scene *s, int light_index, const ray *r, double tmax, geom_ctx *ctx)
+{
+    const scene_geometry *g = s->geometry;
+    const light_buffer *lb;
+    const uint32_t *items;
+    transmission_search ts;
+    uint32_t count;
+    int i;
+    if (!g || !g->light_buffers || light_index < 0 || light_index >= g->light_count ||
+        !(lb = g->light_buffers[light_index]) || !(items = light_buffer_items(lb, r->origin, tmax, &count)))
+        return scene_transmission(s, r, 0.0, tmax, ctx);
+    ts.r = r;
+    ts.ctx = ctx;
+    ts.tmin = 0.0;
+    ts.tmax = tmax;
+    ts.black = 0;
+    ts.through = rgb_make(1.0, 1.0, 1.0);
+    for (i = 0; i < g->unbounded_count && !ts.black; i++)
+        filter_through_entry(&ts, &g->unbounded[i]);
+    if (!ts.black)
+        transmit_cell(g, &ts, items, count);
+    return ts.through;
 }
 
 rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, geom_ctx *ctx)

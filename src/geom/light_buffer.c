@@ -1,0 +1,283 @@
+/* The light buffer of a point light (light_buffer.h; docs/geometry.md,
+ * "Shadow rays: the light buffer").
+ *
+ * Directions from the light are cut into the six faces of a cube, each
+ * face into resolution x resolution cells: a direction w belongs to the
+ * face of its largest component (axis a, its sign s) at u = w[b] / |w[a]|,
+ * v = w[c] / |w[a]| (b, c the next axes), both in [-1, 1].
+ *
+ * Why a cell holds everything a shadow ray can meet. A ray from origin o to
+ * the light L is cast as the double ray o + t d, t in [0, |L - o|]; the
+ * hierarchy tests the objects whose leaf box that ray meets, and a hit on
+ * an object lies in its box. Along the whole ray, the double ray stays
+ * within about |L - o| 1e-15 plus an ulp of |o| of the exact segment from
+ * o to L (d and |L - o| are a few roundings from exact; the slab tests are
+ * widened by 2 gamma(3)), and every point of that exact segment is seen
+ * from L in exactly the direction o - L. Each box is widened by a margin
+ * m = 1e-9 S, S the largest coordinate of the light and of every box, and
+ * rays longer than 1e5 S are not answered (the caller walks the hierarchy):
+ * then the deviation, at most about 1e-10 S, stays well inside m, so a box
+ * the ray meets, widened by m, contains a point of the exact segment, and
+ * the box's cells contain the direction o - L. The cells of a box are
+ * bounded by the ratios at its corners, widened by 1e-9 in u and v for
+ * their roundings; a box that straddles a face's plane covers the face,
+ * and one that comes within 2 m of the light covers every cell. */
+#include "geom/light_buffer.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "util/grow.h"
+
+#define FACES 6
+#define MARGIN_OF_SCALE 1e-9 /* m = 1e-9 S */
+#define REACH_OF_SCALE 1e5   /* rays up to 1e5 S long */
+#define CELL_WIDENING 1e-9   /* in u and v */
+#define MIN_RESOLUTION 64
+#define MAX_RESOLUTION 256
+/* A cell list may hold an item many times over the cells; when the lists
+ * would pass this many entries per item (plus one per cell), the cells are
+ * made coarser, so that memory grows with the scene, never beyond. */
+#define ENTRIES_PER_ITEM 32
+
+struct light_buffer {
+    vec3 light;
+    int resolution;
+    double reach;     /* the longest ray answered */
+    uint32_t *starts; /* FACES R^2 + 1: cell k holds items[starts[k] .. starts[k + 1]) */
+    uint32_t *items;
+};
+
+/* A box as seen from the light: relative to it, widened by the margin. */
+typedef struct relative_box {
+    double lo[3], hi[3];
+    int near_light; /* the light is within 2 m of the box: every cell */
+} relative_box;
+
+/* The cells one box covers on one face: columns i0..i1, rows j0..j1. */
+typedef struct cell_range {
+    int i0, i1, j0, j1;
+} cell_range;
+
+static int cell_of(double u, int resolution)
+{
+    double x = (u + 1.0) * 0.5 * resolution;
+    if (!(x > 0.0))
+        return 0;
+    if (x >= resolution)
+        return resolution - 1;
+    return (int)x;
+}
+
+static relative_box relative_to_light(bbox box, vec3 light, double margin)
+{
+    relative_box r;
+    double lo[3], hi[3], at[3];
+    int axis, inside = 1;
+    lo[0] = box.lo.x, lo[1] = box.lo.y, lo[2] = box.lo.z;
+    hi[0] = box.hi.x, hi[1] = box.hi.y, hi[2] = box.hi.z;
+    at[0] = light.x, at[1] = light.y, at[2] = light.z;
+    for (axis = 0; axis < 3; axis++) {
+        r.lo[axis] = (lo[axis] - at[axis]) - margin;
+        r.hi[axis] = (hi[axis] - at[axis]) + margin;
+        inside = inside && r.lo[axis] - margin <= 0.0 && r.hi[axis] + margin >= 0.0;
+    }
+    r.near_light = inside;
+    return r;
+}
+
+/* The range of w[b] / A over the box, A = s w[a] in [a0, a1], a0 > 0. */
+static void ratio_range(double b0, double b1, double a0, double a1, double *low, double *high)
+{
+    double p = b0 / a0, q = b0 / a1, r = b1 / a0, t = b1 / a1;
+    *low = (p < q ? p : q) - CELL_WIDENING;
+    *high = (r > t ? r : t) + CELL_WIDENING;
+}
+
+/* Which cells of face f (axis f / 2, negative when f is odd) the box may be
+ * seen in; 0 when none. */
+static int face_range(const relative_box *box, int face, int resolution, cell_range *out)
+{
+    int a = face / 2, b = (a + 1) % 3, c = (a + 2) % 3;
+    double a0 = face % 2 ? -box->hi[a] : box->lo[a], a1 = face % 2 ? -box->lo[a] : box->hi[a];
+    double u0, u1, v0, v1;
+    if (box->near_light || !(a0 > 0.0)) {
+        if (!box->near_light && !(a1 > 0.0))
+            return 0; /* wholly on the other side of the light */
+        out->i0 = out->j0 = 0;
+        out->i1 = out->j1 = resolution - 1;
+        return 1;
+    }
+    ratio_range(box->lo[b], box->hi[b], a0, a1, &u0, &u1);
+    ratio_range(box->lo[c], box->hi[c], a0, a1, &v0, &v1);
+    if (u1 < -1.0 || u0 > 1.0 || v1 < -1.0 || v0 > 1.0)
+        return 0; /* seen only in other faces */
+    out->i0 = cell_of(u0, resolution);
+    out->i1 = cell_of(u1, resolution);
+    out->j0 = cell_of(v0, resolution);
+    out->j1 = cell_of(v1, resolution);
+    return 1;
+}
+
+static size_t cell_index(int face, int i, int j, int resolution)
+{
+    return ((size_t)face * (size_t)resolution + (size_t)j) * (size_t)resolution + (size_t)i;
+}
+
+/* Entries the lists would hold at this resolution (stops counting past
+ * limit). */
+static size_t count_entries(const relative_box *boxes, const unsigned char *casts, int count, int resolution,
+                            size_t limit)
+{
+    size_t total = 0;
+    int n, face;
+    for (n = 0; n < count && total <= limit; n++) {
+        if (!casts[n])
+            continue;
+        for (face = 0; face < FACES; face++) {
+            cell_range r;
+            if (face_range(&boxes[n], face, resolution, &r))
+                total += (size_t)(r.i1 - r.i0 + 1) * (size_t)(r.j1 - r.j0 + 1);
+        }
+    }
+    return total;
+}
+
+/* Counting pass (fill 0: starts[k + 1] += entries) or filling pass (fill
+ * 1: each item into its cells, in increasing order). */
+static void place_items(light_buffer *lb, const relative_box *boxes, const unsigned char *casts, int count,
+                        uint32_t *cursor, int fill)
+{
+    int n, face, i, j, resolution = lb->resolution;
+    for (n = 0; n < count; n++) {
+        if (!casts[n])
+            continue;
+        for (face = 0; face < FACES; face++) {
+            cell_range r;
+            if (!face_range(&boxes[n], face, resolution, &r))
+                continue;
+            for (j = r.j0; j <= r.j1; j++)
+                for (i = r.i0; i <= r.i1; i++) {
+                    size_t k = cell_index(face, i, j, resolution);
+                    if (fill)
+                        lb->items[cursor[k]++] = (uint32_t)n;
+                    else
+                        lb->starts[k + 1]++;
+                }
+        }
+    }
+}
+
+/* The largest coordinate of the light and of every box: the scale of the
+ * margins. 0 when something is not finite. */
+static double scene_scale(vec3 light, const bbox *boxes, int count)
+{
+    double scale = vec3_max_abs(light);
+    int n;
+    for (n = 0; n < count; n++) {
+        double lo = vec3_max_abs(boxes[n].lo), hi = vec3_max_abs(boxes[n].hi);
+        scale = lo > scale ? lo : scale;
+        scale = hi > scale ? hi : scale;
+    }
+    return isfinite(scale) ? scale : 0.0;
+}
+
+static int first_resolution(int count)
+{
+    double r = 4.0 * ceil(sqrt((double)count));
+    return r > MAX_RESOLUTION ? MAX_RESOLUTION : r < MIN_RESOLUTION ? MIN_RESOLUTION : (int)r;
+}
+
+static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigned char *casts, int count)
+{
+    size_t cells, total, k, limit = (size_t)ENTRIES_PER_ITEM * (size_t)count;
+    uint32_t *cursor;
+    for (;;) {
+        cells = (size_t)FACES * (size_t)lb->resolution * (size_t)lb->resolution;
+        total = count_entries(boxes, casts, count, lb->resolution, limit + cells);
+        if (total <= limit + cells || lb->resolution == 1)
+            break;
+        lb->resolution /= 2;
+    }
+    if (total > UINT32_MAX)
+        return -1;
+    lb->starts = calloc(cells + 1, sizeof *lb->starts);
+    lb->items = rl_malloc_array(total > 0 ? total : 1, sizeof *lb->items);
+    cursor = rl_malloc_array(cells, sizeof *cursor);
+    if (!lb->starts || !lb->items || !cursor) {
+        free(cursor);
+        return -1;
+    }
+    place_items(lb, boxes, casts, count, NULL, 0);
+    for (k = 0; k < cells; k++) {
+        lb->starts[k + 1] += lb->starts[k];
+        cursor[k] = lb->starts[k];
+    }
+    place_items(lb, boxes, casts, count, cursor, 1);
+    free(cursor);
+    return 0;
+}
+
+light_buffer *light_buffer_build(vec3 light, const bbox *boxes, const unsigned char *casts, int count)
+{
+    double scale = scene_scale(light, boxes, count);
+    light_buffer *lb;
+    relative_box *relative;
+    int n;
+    /* the margins must be normal numbers and the reach finite */
+    if (count <= 0 || !(scale > 1e-290 && scale < 1e300))
+        return NULL;
+    lb = calloc(1, sizeof *lb);
+    relative = rl_malloc_array((size_t)count, sizeof *relative);
+    if (!lb || !relative) {
+        free(lb);
+        free(relative);
+        return NULL;
+    }
+    lb->light = light;
+    lb->reach = REACH_OF_SCALE * scale;
+    lb->resolution = first_resolution(count);
+    for (n = 0; n < count; n++)
+        relative[n] = relative_to_light(boxes[n], light, MARGIN_OF_SCALE * scale);
+    if (fill_cells(lb, relative, casts, count) != 0) {
+        light_buffer_free(lb);
+        lb = NULL;
+    }
+    free(relative);
+    return lb;
+}
+
+void light_buffer_free(light_buffer *lb)
+{
+    if (!lb)
+        return;
+    free(lb->starts);
+    free(lb->items);
+    free(lb);
+}
+
+const uint32_t *light_buffer_items(const light_buffer *lb, vec3 origin, double distance, uint32_t *count)
+{
+    vec3 w = vec3_sub(origin, lb->light);
+    double x = fabs(w.x), y = fabs(w.y), z = fabs(w.z), along, u, v;
+    int face;
+    size_t k;
+    if (!(distance <= lb->reach))
+        return NULL;
+    if (x >= y && x >= z) {
+        face = w.x < 0.0, along = x, u = w.y, v = w.z;
+    } else if (y >= z) {
+        face = 2 + (w.y < 0.0), along = y, u = w.z, v = w.x;
+    } else {
+        face = 4 + (w.z < 0.0), along = z, u = w.x, v = w.y;
+    }
+    u /= along;
+    v /= along;
+    if (!(along > 0.0) || isnan(u) || isnan(v))
+        return NULL; /* the origin is the light, or not a number */
+    k = cell_index(face, cell_of(u, lb->resolution), cell_of(v, lb->resolution), lb->resolution);
+    *count = lb->starts[k + 1] - lb->starts[k];
+    return lb->items + lb->starts[k];
+}
+
+int light_buffer_resolution(const light_buffer *lb) { return lb->resolution; }

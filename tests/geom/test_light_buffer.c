@@ -1,0 +1,288 @@
+/* The light buffer (src/geom/light_buffer.c): the cell of a shadow ray
+ * holds every box the ray meets by the hierarchy's own slab test
+ * (bvh_ray_hits_bbox between 0 and the distance), in increasing order and
+ * without repeats, at every scale; lights inside boxes, boxes straddling
+ * faces and rays aimed at box corners (on cell edges) included; rays too
+ * long for the margins and lights out of range get no answer. Through the
+ * world: shadow rays to a point light give scene_transmission's bits. */
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "geom/bvh.h"
+#include "geom/light_buffer.h"
+#include "geom/sphere.h"
+#include "geom/box.h"
+#include "geom/world.h"
+#include "support.h"
+
+#define BOXES 60
+
+/* Boxes of many sizes around the origin (scale s): small ones, long thin
+ * ones, big ones, a few around the light. */
+static void make_boxes(draw *d, double s, vec3 light, bbox *boxes, unsigned char *casts)
+{
+    int i;
+    for (i = 0; i < BOXES; i++) {
+        vec3 c = vec3_scale(next_in_cube(d, 10.0), s), half;
+        if (i % 10 == 0)
+            c = vec3_add(light, vec3_scale(next_in_cube(d, 0.5), s)); /* near or around the light */
+        half = vec3_make(next_range(d, 0.01, i % 3 == 0 ? 6.0 : 1.0) * s, next_range(d, 0.01, 1.0) * s,
+                         next_range(d, 0.01, i % 4 == 0 ? 8.0 : 1.0) * s);
+        boxes[i] = bbox_make(vec3_sub(c, half), vec3_add(c, half));
+        casts[i] = i % 9 != 4;
+    }
+}
+
+/* A ray origin: anywhere, or on the line from the light through a box
+ * corner (beyond it, so that the ray grazes the corner: a direction on the
+ * edge of the box's cells). */
+static vec3 ray_origin(draw *d, double s, vec3 light, const bbox *boxes)
+{
+    if (next_unit(d) < 0.5)
+        return vec3_scale(next_in_cube(d, 14.0), s);
+    {
+        const bbox *b = &boxes[(int)(next_unit(d) * BOXES) % BOXES];
+        vec3 corner = vec3_make(next_unit(d) < 0.5 ? b->lo.x : b->hi.x, next_unit(d) < 0.5 ? b->lo.y : b->hi.y,
+                                next_unit(d) < 0.5 ? b->lo.z : b->hi.z);
+        return vec3_add(corner, vec3_scale(vec3_sub(corner, light), next_range(d, 0.01, 2.0)));
+    }
+}
+
+static void check_cells_at_scale(double s, uint64_t seed)
+{
+    bbox boxes[BOXES];
+    unsigned char casts[BOXES];
+    draw d;
+    vec3 light;
+    light_buffer *lb;
+    int i, n, rays = (int)test_trials(20000, 1000), met = 0;
+    d.seed = seed;
+    d.n = 0;
+    light = vec3_scale(next_in_cube(&d, 6.0), s);
+    make_boxes(&d, s, light, boxes, casts);
+    lb = light_buffer_build(light, boxes, casts, BOXES);
+    ck_assert_ptr_nonnull(lb);
+    ck_assert_int_ge(light_buffer_resolution(lb), 1);
+    for (i = 0; i < rays; i++) {
+        vec3 origin = ray_origin(&d, s, light, boxes), delta = vec3_sub(light, origin);
+        double distance = vec3_length(delta);
+        const uint32_t *items;
+        uint32_t count, k = 0;
+        bvh_ray br;
+        ray r;
+        if (distance == 0.0)
+            continue;
+        r.origin = origin;
+        r.direction = vec3_scale(delta, 1.0 / distance);
+        items = light_buffer_items(lb, origin, distance, &count);
+        ck_assert_msg(items != NULL, "scale %g, ray %d: no answer", s, i);
+        for (k = 1; k < count; k++)
+            ck_assert_msg(items[k - 1] < items[k], "scale %g, ray %d: the cell is not in increasing order", s, i);
+        bvh_ray_init(&br, &r);
+        for (n = 0, k = 0; n < BOXES; n++) {
+            double entry;
+            int in_cell;
+            while (k < count && items[k] < (uint32_t)n)
+                k++;
+            in_cell = k < count && items[k] == (uint32_t)n;
+            ck_assert_msg(casts[n] || !in_cell, "scale %g, ray %d: box %d casts no shadow but is in the cell", s, i,
+                          n);
+            if (!casts[n] || !bvh_ray_hits_bbox(&br, boxes[n], 0.0, distance, &entry))
+                continue;
+            met++;
+            ck_assert_msg(in_cell, "scale %g, ray %d from (%.17g %.17g %.17g): meets box %d, not in its cell", s, i,
+                          origin.x, origin.y, origin.z, n);
+        }
+    }
+    ck_assert_msg(met > rays / 2, "scale %g: only %d boxes met by %d rays: the test is too weak", s, met, rays);
+    light_buffer_free(lb);
+}
+
+START_TEST(test_cells_hold_every_box_the_ray_meets)
+{
+    static const double scales[] = {1.0, 1e-6, 1e6, 1e-100, 1e100, 3.7e-140, 2.9e140};
+    check_cells_at_scale(scales[_i], 101 + (uint64_t)_i);
+}
+END_TEST
+
+/* The cells are fine enough to save the hierarchy's work: rays from a
+ * floor below the boxes up to a light above them find a small part of the
+ * boxes in their cell (with one cell a face they would find nearly all of
+ * them: a property of the resolution, not of correctness). */
+START_TEST(test_cells_are_selective)
+{
+    bbox boxes[BOXES];
+    unsigned char casts[BOXES];
+    draw d = {7, 0};
+    vec3 light = vec3_make(0.0, 0.0, 30.0);
+    light_buffer *lb;
+    unsigned long long listed = 0;
+    int i, rays = 2000;
+    make_boxes(&d, 1.0, vec3_make(100.0, 100.0, 100.0), boxes, casts);
+    lb = light_buffer_build(light, boxes, casts, BOXES);
+    ck_assert_ptr_nonnull(lb);
+    for (i = 0; i < rays; i++) {
+        uint32_t count;
+        vec3 origin = vec3_make(next_range(&d, -15, 15), next_range(&d, -15, 15), -12.0);
+        ck_assert_ptr_nonnull(light_buffer_items(lb, origin, vec3_length(vec3_sub(light, origin)), &count));
+        listed += count;
+    }
+    ck_assert_msg(listed < (unsigned long long)rays * BOXES / 4, "%llu boxes listed for %d rays", listed, rays);
+    light_buffer_free(lb);
+}
+END_TEST
+
+START_TEST(test_out_of_range)
+{
+    bbox boxes[2];
+    unsigned char casts[2] = {1, 1};
+    uint32_t count;
+    light_buffer *lb;
+    boxes[0] = bbox_make(vec3_make(-1, -1, -1), vec3_make(1, 1, 1));
+    boxes[1] = bbox_make(vec3_make(2, 2, 2), vec3_make(3, 3, 3));
+    /* a light beyond 1e300, or not finite: no buffer (the hierarchy answers) */
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 2e300), boxes, casts, 2));
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, INFINITY), boxes, casts, 2));
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, NAN), boxes, casts, 2));
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 5), boxes, casts, 0));
+    lb = light_buffer_build(vec3_make(0, 0, 5), boxes, casts, 2);
+    ck_assert_ptr_nonnull(lb);
+    /* the scale is 5: rays up to 5e5 long are answered, longer ones not */
+    ck_assert_ptr_nonnull(light_buffer_items(lb, vec3_make(0, 0, 5 - 4.9e5), 4.9e5, &count));
+    ck_assert_uint_eq(count, 1); /* the unit box below the light, not the other */
+    ck_assert_ptr_null(light_buffer_items(lb, vec3_make(0, 0, 5 - 5.1e5), 5.1e5, &count));
+    /* the origin at the light, or not a number: no answer */
+    ck_assert_ptr_null(light_buffer_items(lb, vec3_make(0, 0, 5), 0.0, &count));
+    ck_assert_ptr_null(light_buffer_items(lb, vec3_make(NAN, 0, 0), 1.0, &count));
+    light_buffer_free(lb);
+}
+END_TEST
+
+/* A box around the light is in every cell; one wholly on the +x side of
+ * the light in none of the -x face's cells. */
+START_TEST(test_boxes_around_the_light)
+{
+    bbox boxes[2];
+    unsigned char casts[2] = {1, 1};
+    vec3 light = vec3_make(0.5, 0.25, 0.0);
+    light_buffer *lb;
+    draw d = {3, 0};
+    int i;
+    boxes[0] = bbox_make(vec3_make(-1, -1, -1), vec3_make(1, 1, 1)); /* holds the light */
+    boxes[1] = bbox_make(vec3_make(4, -1, -1), vec3_make(5, 1, 1));  /* on +x only */
+    lb = light_buffer_build(light, boxes, casts, 2);
+    ck_assert_ptr_nonnull(lb);
+    for (i = 0; i < 500; i++) {
+        uint32_t count;
+        vec3 origin = vec3_add(light, vec3_scale(next_in_cube(&d, 1.0), 20.0));
+        const uint32_t *items = light_buffer_items(lb, origin, vec3_length(vec3_sub(light, origin)), &count);
+        vec3 w = vec3_sub(origin, light);
+        ck_assert_ptr_nonnull(items);
+        ck_assert_uint_ge(count, 1);
+        ck_assert_uint_eq(items[0], 0);
+        if (w.x < 0.0 && -w.x >= fabs(w.y) && -w.x >= fabs(w.z)) /* the -x face */
+            ck_assert_uint_eq(count, 1);
+    }
+    light_buffer_free(lb);
+}
+END_TEST
+
+/* ---- through the world -------------------------------------------------- */
+
+static void add_object(scene *s, object *o, const texture *t, int line)
+{
+    ck_assert_ptr_nonnull(o);
+    o->loc = srcloc_make(s->file, line, 1);
+    o->texture = t;
+    ck_assert_int_eq(scene_own_object(s, o), 0);
+    ck_assert_int_eq(scene_add_top_level(s, o), 0);
+}
+
+/* Shadow rays to each light of a scene of spheres and boxes, one of them
+ * glass (so the light through it is tinted), lights among them and inside
+ * one: the bits of scene_transmission, and the buffer is used. */
+START_TEST(test_world_shadow_rays_match_the_hierarchy)
+{
+    scene *s = scene_new("lights.rl");
+    texture *opaque = calloc(1, sizeof *opaque), *glass = calloc(1, sizeof *glass);
+    static const double light_places[][3] = {{0, 0, 30}, {3, -2, 1}, {0.2, 0.1, 0.3}, {-40, 25, 9}};
+    geom_ctx ctx;
+    draw d = {11, 0};
+    rl_error err;
+    int i, k, rays = (int)test_trials(20000, 1000), black = 0, tinted = 0, clear = 0;
+    unsigned long long tests_buffer = 0, tests_hierarchy = 0;
+    ck_assert_ptr_nonnull(opaque);
+    ck_assert_ptr_nonnull(glass);
+    ck_assert_int_eq(texture_init_default(opaque), 0);
+    ck_assert_int_eq(texture_init_default(glass), 0);
+    glass->filter = rgb_make(0.9, 0.5, 0.25);
+    for (i = 0; i < 200; i++) {
+        vec3 c = next_in_cube(&d, 12.0);
+        if (i % 2)
+            add_object(s, sphere_new(c, next_range(&d, 0.1, 1.0)), opaque, i + 1);
+        else
+            add_object(s, box_new(c, vec3_add(c, vec3_make(next_range(&d, 0.1, 2), 0.3, next_range(&d, 0.1, 3)))),
+                       opaque, i + 1);
+    }
+    add_object(s, sphere_new(vec3_make(0, 0, 0), 1.0), opaque, 201); /* holds the third light */
+    add_object(s, sphere_new(vec3_make(0, 0, 8), 3.0), glass, 202);
+    for (k = 0; k < 4; k++) {
+        light l;
+        light_init_default(&l);
+        l.location = vec3_make(light_places[k][0], light_places[k][1], light_places[k][2]);
+        ck_assert_int_eq(scene_add_light(s, &l), 0);
+    }
+    ck_assert_msg(scene_prepare(s, NULL, &err) == 0, "prepare: %s", err.message);
+    geom_ctx_init(&ctx);
+    for (i = 0; i < rays; i++) {
+        int light_index = i % 4;
+        vec3 to = s->lights[light_index].location, from = next_in_cube(&d, 16.0), delta = vec3_sub(to, from);
+        double distance = vec3_length(delta);
+        unsigned long long before;
+        rgb a, b;
+        ray r;
+        r.origin = from;
+        r.direction = vec3_scale(delta, 1.0 / distance);
+        before = ctx.tests[SHAPE_SPHERE] + ctx.tests[SHAPE_BOX];
+        a = scene_light_transmission(s, light_index, &r, distance, &ctx);
+        tests_buffer += ctx.tests[SHAPE_SPHERE] + ctx.tests[SHAPE_BOX] - before;
+        before = ctx.tests[SHAPE_SPHERE] + ctx.tests[SHAPE_BOX];
+        b = scene_transmission(s, &r, 0.0, distance, &ctx);
+        tests_hierarchy += ctx.tests[SHAPE_SPHERE] + ctx.tests[SHAPE_BOX] - before;
+        ck_assert_msg(a.r == b.r && a.g == b.g && a.b == b.b,
+                      "light %d, ray %d: buffer (%.17g %.17g %.17g), hierarchy (%.17g %.17g %.17g)", light_index, i,
+                      a.r, a.g, a.b, b.r, b.g, b.b);
+        if (rgb_is_black(a))
+            black++;
+        else if (a.r == 1.0 && a.g == 1.0 && a.b == 1.0)
+            clear++;
+        else
+            tinted++;
+    }
+    ck_assert_msg(black > rays / 10 && clear > rays / 10 && tinted > rays / 200,
+                  "%d black, %d clear, %d tinted: the test is too weak", black, clear, tinted);
+    /* the buffer answered (it tests other objects than the hierarchy) */
+    ck_assert_msg(tests_buffer != tests_hierarchy, "the same %llu tests: was the buffer used?", tests_buffer);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+    texture_free(opaque);
+    texture_free(glass);
+    free(opaque);
+    free(glass);
+}
+END_TEST
+
+Suite *suite_light_buffer(void)
+{
+    Suite *s = suite_create("light_buffer");
+    TCase *tc = tcase_create("cells");
+    tcase_add_loop_test(tc, test_cells_hold_every_box_the_ray_meets, 0, 7);
+    tcase_add_test(tc, test_cells_are_selective);
+    tcase_add_test(tc, test_out_of_range);
+    tcase_add_test(tc, test_boxes_around_the_light);
+    tcase_add_test(tc, test_world_shadow_rays_match_the_hierarchy);
+    suite_add_tcase(s, tc);
+    return s;
+}
