@@ -18,7 +18,10 @@
  * rays longer than 1e5 S are not answered (the caller walks the hierarchy):
  * then the deviation, at most about 1e-10 S, stays well inside m, so a box
  * the ray meets, widened by m, contains a point of the exact segment, and
- * the box's cells contain the direction o - L. The cells of a box are
+ * the box's cells contain the direction o - L. A ray to a point T of a soft
+ * light's disc, |T - L| <= r, is at every point o + s (T - o) within s r
+ * <= r of the point o + s (L - o) of the segment to L, so boxes widened by
+ * r + m and the cell of o - L hold everything it meets. The cells of a box are
  * bounded by the ratios at its corners, widened by 1e-9 in u and v for
  * their roundings; a box that straddles a face's plane covers the face,
  * and one that comes within 2 m of the light covers every cell. */
@@ -48,10 +51,10 @@ struct light_buffer {
     uint32_t *items;
 };
 
-/* A box as seen from the light: relative to it, widened by the margin. */
+/* A box as seen from the light: relative to it, widened. */
 typedef struct relative_box {
     double lo[3], hi[3];
-    int near_light; /* the light is within 2 m of the box: every cell */
+    int near_light; /* the light is within m of the widened box: every cell */
 } relative_box;
 
 /* The cells one box covers on one face: columns i0..i1, rows j0..j1. */
@@ -69,7 +72,9 @@ static int cell_of(double u, int resolution)
     return (int)x;
 }
 
-static relative_box relative_to_light(bbox box, vec3 light, double margin)
+/* The box relative to the light, widened by `widening` (the disc's radius
+ * and the margin); near the light when that comes within the margin. */
+static relative_box relative_to_light(bbox box, vec3 light, double widening, double margin)
 {
     relative_box r;
     double lo[3], hi[3], at[3];
@@ -78,8 +83,8 @@ static relative_box relative_to_light(bbox box, vec3 light, double margin)
     hi[0] = box.hi.x, hi[1] = box.hi.y, hi[2] = box.hi.z;
     at[0] = light.x, at[1] = light.y, at[2] = light.z;
     for (axis = 0; axis < 3; axis++) {
-        r.lo[axis] = (lo[axis] - at[axis]) - margin;
-        r.hi[axis] = (hi[axis] - at[axis]) + margin;
+        r.lo[axis] = (lo[axis] - at[axis]) - widening;
+        r.hi[axis] = (hi[axis] - at[axis]) + widening;
         inside = inside && r.lo[axis] - margin <= 0.0 && r.hi[axis] + margin >= 0.0;
     }
     r.near_light = inside;
@@ -218,15 +223,16 @@ static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigne
     return 0;
 }
 
-light_buffer *light_buffer_build(vec3 light, const bbox *boxes, const unsigned char *casts, int count)
+light_buffer *light_buffer_build(vec3 light, double radius, const bbox *boxes, const unsigned char *casts, int count)
 {
-    double scale = scene_scale(light, boxes, count);
+    double scale = scene_scale(light, boxes, count), widening;
     light_buffer *lb;
     relative_box *relative;
     int n;
     /* the margins must be normal numbers and the reach finite */
-    if (count <= 0 || !(scale > 1e-290 && scale < 1e300))
+    if (count <= 0 || !(scale > 1e-290 && scale < 1e300) || !(radius >= 0.0 && radius < 1e300))
         return NULL;
+    widening = radius + MARGIN_OF_SCALE * scale;
     lb = calloc(1, sizeof *lb);
     relative = rl_malloc_array((size_t)count, sizeof *relative);
     if (!lb || !relative) {
@@ -238,7 +244,7 @@ light_buffer *light_buffer_build(vec3 light, const bbox *boxes, const unsigned c
     lb->reach = REACH_OF_SCALE * scale;
     lb->resolution = first_resolution(count);
     for (n = 0; n < count; n++)
-        relative[n] = relative_to_light(boxes[n], light, MARGIN_OF_SCALE * scale);
+        relative[n] = relative_to_light(boxes[n], light, widening, MARGIN_OF_SCALE * scale);
     if (fill_cells(lb, relative, casts, count) != 0) {
         light_buffer_free(lb);
         lb = NULL;

@@ -1,8 +1,9 @@
 /* A light buffer (Haines and Greenberg, "The Light Buffer: A Shadow-Testing
  * Accelerator", IEEE CG&A 1986): a cube of direction cells around a point
  * light, each listing the objects whose box may be seen from the light in
- * that direction. A shadow ray from a point to the light then tests the
- * objects of one cell instead of walking the hierarchy. The cells are
+ * that direction. A shadow ray from a point to the light (or to a point of
+ * a soft light's disc) then tests the objects of one cell instead of
+ * walking the hierarchy. The cells are
  * conservative (docs/geometry.md, "Shadow rays: the light buffer"): every
  * object the hierarchy would find in the ray's way is in the ray's cell, so
  * the answer is the same. Private to src/geom. */
@@ -15,18 +16,20 @@
 
 typedef struct light_buffer light_buffer;
 
-/* Builds the buffer of a light at `light` over count boxes (boxes[i] the
- * world box of item i; items with casts[i] == 0 are left out). Returns
- * NULL when out of memory or when the light or the boxes are too far out
- * of range for the buffer's margins (the caller then walks the hierarchy,
- * which is always right). */
-light_buffer *light_buffer_build(vec3 light, const bbox *boxes, const unsigned char *casts, int count);
+/* Builds the buffer of a light at `light` whose shadow rays end within
+ * `radius` of it (0 for a point light, the disc's radius for a soft one)
+ * over count boxes (boxes[i] the world box of item i; items with casts[i]
+ * == 0 are left out). Returns NULL when out of memory or when the light or
+ * the boxes are too far out of range for the buffer's margins (the caller
+ * then walks the hierarchy, which is always right). */
+light_buffer *light_buffer_build(vec3 light, double radius, const bbox *boxes, const unsigned char *casts, int count);
 void light_buffer_free(light_buffer *lb);
 
-/* The items a shadow ray from origin to the light (distance apart, along
- * the line) may meet, in increasing order: *count of them from the
- * returned array. NULL when the buffer cannot answer for this ray (origin
- * too far from the light for the margins): walk the hierarchy. */
+/* The items a shadow ray from origin to a point within the radius of the
+ * light (distance apart, along the line) may meet, in increasing order:
+ * *count of them from the returned array. NULL when the buffer cannot
+ * answer for this ray (origin too far from the light for the margins):
+ * walk the hierarchy. */
 const uint32_t *light_buffer_items(const light_buffer *lb, vec3 origin, double distance, uint32_t *count);
 
 /* The number of cells along each edge of a face, for tests and statistics. */

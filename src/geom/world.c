@@ -59,10 +59,14 @@ struct scene_geometry {
      * filters multiply in the same order (the same roundings) as always.
      * Otherwise the product is a single object's, and any order will do. */
     int ordered_shadows;
-    /* One per light (NULL for soft lights and when there is none to build):
-     * the shadow rays of a point light test the objects of one cell. */
+    /* One per light (NULL where none could be built): a light's shadow
+     * rays test the objects of one cell. */
     light_buffer **light_buffers;
     int light_count;
+    /* With the buffers: the box of each bounded entry, so that an object
+     * of a cell that costs more than a box test is tested only when the
+     * ray meets its box (as the hierarchy's leaves are). */
+    double (*bounded_boxes)[2][3];
     world_stats stats;
 };
 
@@ -113,6 +117,7 @@ void scene_geometry_free(scene_geometry *g)
             light_buffer_free(g->light_buffers[i]);
         free(g->light_buffers);
     }
+    free(g->bounded_boxes);
     free(g);
 }
 
@@ -248,7 +253,11 @@ static void count_filters(scene_geometry *g)
 }
 
 /* 4.10.3: a light with softness 0 or no size is a point; its shadow rays
- * all end at its location. */
+ * all end at its location. A soft light's rays end anywhere on its disc,
+ * and a buffer for them (boxes widened by the disc's radius) lists so many
+ * objects in each cell, once the disc is as wide as the gaps between
+ * objects, that the hierarchy is cheaper (docs/performance.md, "Shadow
+ * rays: the light buffer"). */
 static int is_point_light(const light *l) { return l->softness == 0 || l->size <= 0.0; }
 
 /* The light buffers of the point lights, over the bounded entries (boxes
@@ -262,17 +271,22 @@ static int build_light_buffers(const scene *s, scene_geometry *g, const bbox *bo
     if (g->ordered_shadows || g->bounded_count == 0 || s->light_count == 0)
         return 0;
     g->light_buffers = calloc((size_t)s->light_count, sizeof *g->light_buffers);
+    g->bounded_boxes = rl_malloc_array((size_t)g->bounded_count, sizeof *g->bounded_boxes);
     casts = rl_malloc_array((size_t)g->bounded_count, sizeof *casts);
-    if (!g->light_buffers || !casts) {
+    if (!g->light_buffers || !g->bounded_boxes || !casts) {
         free(casts);
         return -1;
     }
     g->light_count = s->light_count;
-    for (i = 0; i < g->bounded_count; i++)
+    for (i = 0; i < g->bounded_count; i++) {
         casts[i] = g->bounded[i].shadow != SHADOW_NONE;
+        g->bounded_boxes[i][0][0] = boxes[i].lo.x, g->bounded_boxes[i][0][1] = boxes[i].lo.y;
+        g->bounded_boxes[i][0][2] = boxes[i].lo.z, g->bounded_boxes[i][1][0] = boxes[i].hi.x;
+        g->bounded_boxes[i][1][1] = boxes[i].hi.y, g->bounded_boxes[i][1][2] = boxes[i].hi.z;
+    }
     for (i = 0; i < s->light_count; i++)
         if (is_point_light(&s->lights[i]))
-            g->light_buffers[i] = light_buffer_build(s->lights[i].location, boxes, casts, g->bounded_count);
+            g->light_buffers[i] = light_buffer_build(s->lights[i].location, 0.0, boxes, casts, g->bounded_count);
     free(casts);
     return 0;
 }
@@ -669,13 +683,30 @@ static void transmit_hierarchy(const scene_geometry *g, transmission_search *ts)
         transmit_any_order(g, ts, &pr, g->root.child);
 }
 
-/* The cell's objects, in the order of the hierarchy's leaves; 1 when black. */
+/* The cell's objects, in the order of the hierarchy's leaves; 1 when black.
+ * A plain sphere or plane costs about a box test: it is tested outright;
+ * anything else only when the ray meets its box (a hit lies in the box,
+ * so this leaves out only objects without one). */
 static int transmit_cell(const scene_geometry *g, transmission_search *ts, const uint32_t *items, uint32_t count)
 {
+    bvh_ray br;
+    int ray_ready = 0;
     uint32_t i;
-    for (i = 0; i < count; i++)
-        if (filter_through_entry(ts, &g->bounded[items[i]]))
+    for (i = 0; i < count; i++) {
+        const world_entry *e = &g->bounded[items[i]];
+        if (e->test == ENTRY_OBJECT && e->shadow != SHADOW_NONE) {
+            double entry;
+            if (!ray_ready) {
+                bvh_ray_init(&br, ts->r);
+                ray_ready = 1;
+            }
+            if (!bvh_ray_hits_bounds(&br, (const double(*)[3])g->bounded_boxes[items[i]], ts->tmin, ts->tmax,
+                                     &entry))
+                continue;
+        }
+        if (filter_through_entry(ts, e))
             return 1;
+    }
     return 0;
 }
 

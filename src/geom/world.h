@@ -39,10 +39,11 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
  * every run. */
 rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, geom_ctx *ctx);
 
-/* The same for a shadow ray from r->origin to the point light s->lights[
- * light_index] (4.10.3: softness 0 or no size), tmax the distance between
- * them: scene_transmission(s, r, 0, tmax, ctx), bit for bit, found through
- * the light's buffer (geom/light_buffer.h) where it has one. */
+/* The same for a shadow ray from r->origin to light s->lights[light_index]
+ * (its location, or a point of its disc for a soft light, 4.10.3), tmax the
+ * distance between them: scene_transmission(s, r, 0, tmax, ctx), bit for
+ * bit, found through the light's buffer (geom/light_buffer.h) where it has
+ * one. */
 rgb scene_light_transmission(const scene *s, int light_index, const ray *r, double tmax, geom_ctx *ctx);
 
 /* Statistics of the hierarchy for benchmarks. */

@@ -30,7 +30,9 @@ static void push_ray(render_ctx *ctx, const pending_ray *pr)
 /* 4.9.1, 4.4.9: the light that reaches `to` from `from`: shadow-casting
  * surfaces in between multiply it by their filter; an opaque one stops it.
  * Refraction does not bend shadow rays. */
-static rgb shadow_transmission(render_ctx *ctx, vec3 from, vec3 to, int point_light)
+/* light_index: the light whose location `to` is, or -1 (a point of a soft
+ * light's disc). */
+static rgb shadow_transmission(render_ctx *ctx, vec3 from, vec3 to, int light_index)
 {
     vec3 delta = vec3_sub(to, from);
     double distance = vec3_length(delta);
@@ -40,9 +42,7 @@ static rgb shadow_transmission(render_ctx *ctx, vec3 from, vec3 to, int point_li
         return rgb_make(1.0, 1.0, 1.0);
     r.origin = from;
     r.direction = vec3_scale(delta, 1.0 / distance);
-    if (point_light >= 0) /* to is that light's location */
-        return scene_light_transmission(ctx->scene, point_light, &r, distance, &ctx->geom);
-    return scene_transmission(ctx->scene, &r, 0.0, distance, &ctx->geom);
+    return scene_light_transmission(ctx->scene, light_index, &r, distance, &ctx->geom);
 }
 
 /* The unshadowed part of a light seen from p: one shadow ray for a point
@@ -63,7 +63,7 @@ static rgb light_transmission(render_ctx *ctx, const light *l, int light_index, 
             uint64_t h = rng_hash2(id, key);
             double u = rng_unit_high(h), v = rng_unit_low(h);
             vec3 target = light_disc_sample(&disc, i, j, l->jitter, u, v);
-            sum = rgb_add(sum, shadow_transmission(ctx, origin, target, -1));
+            sum = rgb_add(sum, shadow_transmission(ctx, origin, target, -1)); /* (no buffer: world.c) */
         }
     }
     return rgb_scale(sum, 1.0 / ((double)cells * cells));

@@ -1,7 +1,7 @@
 /* The light buffer (src/geom/light_buffer.c): the cell of a shadow ray
  * holds every box the ray meets by the hierarchy's own slab test
  * (bvh_ray_hits_bbox between 0 and the distance), in increasing order and
- * without repeats, at every scale; lights inside boxes, boxes straddling
+ * without repeats, at every scale and for rays to a soft light's disc; lights inside boxes, boxes straddling
  * faces and rays aimed at box corners (on cell edges) included; rays too
  * long for the margins and lights out of range get no answer. Through the
  * world: shadow rays to a point light give scene_transmission's bits. */
@@ -50,7 +50,18 @@ static vec3 ray_origin(draw *d, double s, vec3 light, const bbox *boxes)
     }
 }
 
-static void check_cells_at_scale(double s, uint64_t seed)
+/* A point of the disc (here: the ball) of the given radius around c. */
+static vec3 near_point(draw *d, vec3 c, double radius)
+{
+    vec3 p;
+    do
+        p = next_in_cube(d, 1.0);
+    while (vec3_dot(p, p) > 1.0);
+    return vec3_add(c, vec3_scale(p, radius));
+}
+
+/* Rays end at the light, or (radius > 0) within that radius of it. */
+static void check_cells(double s, double radius, uint64_t seed)
 {
     bbox boxes[BOXES];
     unsigned char casts[BOXES];
@@ -62,11 +73,12 @@ static void check_cells_at_scale(double s, uint64_t seed)
     d.n = 0;
     light = vec3_scale(next_in_cube(&d, 6.0), s);
     make_boxes(&d, s, light, boxes, casts);
-    lb = light_buffer_build(light, boxes, casts, BOXES);
+    lb = light_buffer_build(light, radius * s, boxes, casts, BOXES);
     ck_assert_ptr_nonnull(lb);
     ck_assert_int_ge(light_buffer_resolution(lb), 1);
     for (i = 0; i < rays; i++) {
-        vec3 origin = ray_origin(&d, s, light, boxes), delta = vec3_sub(light, origin);
+        vec3 origin = ray_origin(&d, s, light, boxes), target = near_point(&d, light, radius * s);
+        vec3 delta = vec3_sub(target, origin);
         double distance = vec3_length(delta);
         const uint32_t *items;
         uint32_t count, k = 0;
@@ -103,7 +115,15 @@ static void check_cells_at_scale(double s, uint64_t seed)
 START_TEST(test_cells_hold_every_box_the_ray_meets)
 {
     static const double scales[] = {1.0, 1e-6, 1e6, 1e-100, 1e100, 3.7e-140, 2.9e140};
-    check_cells_at_scale(scales[_i], 101 + (uint64_t)_i);
+    check_cells(scales[_i], 0.0, 101 + (uint64_t)_i);
+}
+END_TEST
+
+/* Rays to points of a soft light's disc (within its radius). */
+START_TEST(test_cells_hold_every_box_a_ray_to_the_disc_meets)
+{
+    static const double radii[] = {0.05, 0.5, 3.0};
+    check_cells(1.0, radii[_i], 201 + (uint64_t)_i);
 }
 END_TEST
 
@@ -121,7 +141,7 @@ START_TEST(test_cells_are_selective)
     unsigned long long listed = 0;
     int i, rays = 2000;
     make_boxes(&d, 1.0, vec3_make(100.0, 100.0, 100.0), boxes, casts);
-    lb = light_buffer_build(light, boxes, casts, BOXES);
+    lb = light_buffer_build(light, 0.0, boxes, casts, BOXES);
     ck_assert_ptr_nonnull(lb);
     for (i = 0; i < rays; i++) {
         uint32_t count;
@@ -143,11 +163,11 @@ START_TEST(test_out_of_range)
     boxes[0] = bbox_make(vec3_make(-1, -1, -1), vec3_make(1, 1, 1));
     boxes[1] = bbox_make(vec3_make(2, 2, 2), vec3_make(3, 3, 3));
     /* a light beyond 1e300, or not finite: no buffer (the hierarchy answers) */
-    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 2e300), boxes, casts, 2));
-    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, INFINITY), boxes, casts, 2));
-    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, NAN), boxes, casts, 2));
-    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 5), boxes, casts, 0));
-    lb = light_buffer_build(vec3_make(0, 0, 5), boxes, casts, 2);
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 2e300), 0.0, boxes, casts, 2));
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, INFINITY), 0.0, boxes, casts, 2));
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, NAN), 0.0, boxes, casts, 2));
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 5), 0.0, boxes, casts, 0));
+    lb = light_buffer_build(vec3_make(0, 0, 5), 0.0, boxes, casts, 2);
     ck_assert_ptr_nonnull(lb);
     /* the scale is 5: rays up to 5e5 long are answered, longer ones not */
     ck_assert_ptr_nonnull(light_buffer_items(lb, vec3_make(0, 0, 5 - 4.9e5), 4.9e5, &count));
@@ -172,7 +192,7 @@ START_TEST(test_boxes_around_the_light)
     int i;
     boxes[0] = bbox_make(vec3_make(-1, -1, -1), vec3_make(1, 1, 1)); /* holds the light */
     boxes[1] = bbox_make(vec3_make(4, -1, -1), vec3_make(5, 1, 1));  /* on +x only */
-    lb = light_buffer_build(light, boxes, casts, 2);
+    lb = light_buffer_build(light, 0.0, boxes, casts, 2);
     ck_assert_ptr_nonnull(lb);
     for (i = 0; i < 500; i++) {
         uint32_t count;
@@ -279,6 +299,7 @@ Suite *suite_light_buffer(void)
     Suite *s = suite_create("light_buffer");
     TCase *tc = tcase_create("cells");
     tcase_add_loop_test(tc, test_cells_hold_every_box_the_ray_meets, 0, 7);
+    tcase_add_loop_test(tc, test_cells_hold_every_box_a_ray_to_the_disc_meets, 0, 3);
     tcase_add_test(tc, test_cells_are_selective);
     tcase_add_test(tc, test_out_of_range);
     tcase_add_test(tc, test_boxes_around_the_light);
