@@ -36,7 +36,7 @@
 #define MARGIN_OF_SCALE 1e-9 /* m = 1e-9 S */
 #define REACH_OF_SCALE 1e5   /* rays up to 1e5 S long */
 #define CELL_WIDENING 1e-9   /* in u and v */
-#define MIN_RESOLUTION 64
+#define MIN_RESOLUTION 128
 #define MAX_RESOLUTION 256
 /* A cell list may hold an item many times over the cells; when the lists
  * would pass this many entries per item (plus one per cell), the cells are
@@ -149,12 +149,13 @@ static size_t count_entries(const relative_box *boxes, const unsigned char *cast
 }
 
 /* Counting pass (fill 0: starts[k + 1] += entries) or filling pass (fill
- * 1: each item into its cells, in increasing order). */
+ * 1: each item into its cells, in the order given). */
 static void place_items(light_buffer *lb, const relative_box *boxes, const unsigned char *casts, int count,
-                        uint32_t *cursor, int fill)
+                        const uint32_t *order, uint32_t *cursor, int fill)
 {
-    int n, face, i, j, resolution = lb->resolution;
-    for (n = 0; n < count; n++) {
+    int m, n, face, i, j, resolution = lb->resolution;
+    for (m = 0; m < count; m++) {
+        n = order ? (int)order[m] : m;
         if (!casts[n])
             continue;
         for (face = 0; face < FACES; face++) {
@@ -193,14 +194,15 @@ static int first_resolution(int count)
     return r > MAX_RESOLUTION ? MAX_RESOLUTION : r < MIN_RESOLUTION ? MIN_RESOLUTION : (int)r;
 }
 
-static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigned char *casts, int count)
+static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigned char *casts, int count,
+                      const uint32_t *order)
 {
     size_t cells, total, k, limit = (size_t)ENTRIES_PER_ITEM * (size_t)count;
     uint32_t *cursor;
     for (;;) {
         cells = (size_t)FACES * (size_t)lb->resolution * (size_t)lb->resolution;
-        total = count_entries(boxes, casts, count, lb->resolution, limit + cells);
-        if (total <= limit + cells || lb->resolution == 1)
+        total = count_entries(boxes, casts, count, lb->resolution, limit + 4 * cells);
+        if (total <= limit + 4 * cells || lb->resolution == 1)
             break;
         lb->resolution /= 2;
     }
@@ -213,17 +215,18 @@ static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigne
         free(cursor);
         return -1;
     }
-    place_items(lb, boxes, casts, count, NULL, 0);
+    place_items(lb, boxes, casts, count, order, NULL, 0);
     for (k = 0; k < cells; k++) {
         lb->starts[k + 1] += lb->starts[k];
         cursor[k] = lb->starts[k];
     }
-    place_items(lb, boxes, casts, count, cursor, 1);
+    place_items(lb, boxes, casts, count, order, cursor, 1);
     free(cursor);
     return 0;
 }
 
-light_buffer *light_buffer_build(vec3 light, double radius, const bbox *boxes, const unsigned char *casts, int count)
+light_buffer *light_buffer_build(vec3 light, double radius, const bbox *boxes, const unsigned char *casts, int count,
+                                 const uint32_t *order)
 {
     double scale = scene_scale(light, boxes, count), widening;
     light_buffer *lb;
@@ -245,7 +248,7 @@ light_buffer *light_buffer_build(vec3 light, double radius, const bbox *boxes, c
     lb->resolution = first_resolution(count);
     for (n = 0; n < count; n++)
         relative[n] = relative_to_light(boxes[n], light, widening, MARGIN_OF_SCALE * scale);
-    if (fill_cells(lb, relative, casts, count) != 0) {
+    if (fill_cells(lb, relative, casts, count, order) != 0) {
         light_buffer_free(lb);
         lb = NULL;
     }
@@ -262,14 +265,12 @@ void light_buffer_free(light_buffer *lb)
     free(lb);
 }
 
-const uint32_t *light_buffer_items(const light_buffer *lb, vec3 origin, double distance, uint32_t *count)
+/* The cell of direction w from the light. */
+static const uint32_t *items_in_direction(const light_buffer *lb, vec3 w, uint32_t *count)
 {
-    vec3 w = vec3_sub(origin, lb->light);
     double x = fabs(w.x), y = fabs(w.y), z = fabs(w.z), along, u, v;
     int face;
     size_t k;
-    if (!(distance <= lb->reach))
-        return NULL;
     if (x >= y && x >= z) {
         face = w.x < 0.0, along = x, u = w.y, v = w.z;
     } else if (y >= z) {
@@ -284,6 +285,22 @@ const uint32_t *light_buffer_items(const light_buffer *lb, vec3 origin, double d
     k = cell_index(face, cell_of(u, lb->resolution), cell_of(v, lb->resolution), lb->resolution);
     *count = lb->starts[k + 1] - lb->starts[k];
     return lb->items + lb->starts[k];
+}
+
+const uint32_t *light_buffer_items(const light_buffer *lb, vec3 origin, double distance, uint32_t *count)
+{
+    if (!(distance <= lb->reach))
+        return NULL;
+    return items_in_direction(lb, vec3_sub(origin, lb->light), count);
+}
+
+/* A ray from the light's location itself: every point of the exact ray
+ * is seen in its direction, and a hit on a box lies within the scale S of
+ * the boxes, where the double ray is within an ulp or so of the exact one:
+ * no reach to check. */
+const uint32_t *light_buffer_items_along(const light_buffer *lb, vec3 direction, uint32_t *count)
+{
+    return items_in_direction(lb, direction, count);
 }
 
 int light_buffer_resolution(const light_buffer *lb) { return lb->resolution; }

@@ -67,6 +67,11 @@ struct scene_geometry {
      * of a cell that costs more than a box test is tested only when the
      * ray meets its box (as the hierarchy's leaves are). */
     double (*bounded_boxes)[2][3];
+    /* The buffer of the camera's location, where every camera ray starts:
+     * its cells list what a ray in each direction may meet. */
+    light_buffer *eye_buffer;
+    vec3 eye;
+    double *eye_distances; /* each bounded entry's box from the eye, rounded down */
     world_stats stats;
 };
 
@@ -118,6 +123,8 @@ void scene_geometry_free(scene_geometry *g)
         free(g->light_buffers);
     }
     free(g->bounded_boxes);
+    light_buffer_free(g->eye_buffer);
+    free(g->eye_distances);
     free(g);
 }
 
@@ -260,35 +267,121 @@ static void count_filters(scene_geometry *g)
  * rays: the light buffer"). */
 static int is_point_light(const light *l) { return l->softness == 0 || l->size <= 0.0; }
 
-/* The light buffers of the point lights, over the bounded entries (boxes
- * in their order). Only where any order of the shadow tests gives the same
- * answer (at most one object filters light); a light whose buffer cannot
- * be built keeps the hierarchy, which is always right. */
-static int build_light_buffers(const scene *s, scene_geometry *g, const bbox *boxes)
+/* Each bounded entry's box, beside the entries (for the buffers' box tests). */
+static int keep_boxes(scene_geometry *g, const bbox *boxes)
 {
-    unsigned char *casts;
     int i;
-    if (g->ordered_shadows || g->bounded_count == 0 || s->light_count == 0)
-        return 0;
-    g->light_buffers = calloc((size_t)s->light_count, sizeof *g->light_buffers);
     g->bounded_boxes = rl_malloc_array((size_t)g->bounded_count, sizeof *g->bounded_boxes);
-    casts = rl_malloc_array((size_t)g->bounded_count, sizeof *casts);
-    if (!g->light_buffers || !g->bounded_boxes || !casts) {
-        free(casts);
+    if (!g->bounded_boxes)
         return -1;
-    }
-    g->light_count = s->light_count;
     for (i = 0; i < g->bounded_count; i++) {
-        casts[i] = g->bounded[i].shadow != SHADOW_NONE;
         g->bounded_boxes[i][0][0] = boxes[i].lo.x, g->bounded_boxes[i][0][1] = boxes[i].lo.y;
         g->bounded_boxes[i][0][2] = boxes[i].lo.z, g->bounded_boxes[i][1][0] = boxes[i].hi.x;
         g->bounded_boxes[i][1][1] = boxes[i].hi.y, g->bounded_boxes[i][1][2] = boxes[i].hi.z;
     }
+    return 0;
+}
+
+/* The light buffers of the point lights, over the bounded entries (boxes
+ * in their order), with `casts` telling which cast shadows. Only where any
+ * order of the shadow tests gives the same answer (at most one object
+ * filters light); a light whose buffer cannot be built keeps the
+ * hierarchy, which is always right. */
+static int build_light_buffers(const scene *s, scene_geometry *g, const bbox *boxes, unsigned char *casts)
+{
+    int i;
+    if (g->ordered_shadows || s->light_count == 0)
+        return 0;
+    g->light_buffers = calloc((size_t)s->light_count, sizeof *g->light_buffers);
+    if (!g->light_buffers)
+        return -1;
+    g->light_count = s->light_count;
+    for (i = 0; i < g->bounded_count; i++)
+        casts[i] = g->bounded[i].shadow != SHADOW_NONE;
     for (i = 0; i < s->light_count; i++)
         if (is_point_light(&s->lights[i]))
-            g->light_buffers[i] = light_buffer_build(s->lights[i].location, 0.0, boxes, casts, g->bounded_count);
-    free(casts);
+            g->light_buffers[i] =
+                light_buffer_build(s->lights[i].location, 0.0, boxes, casts, g->bounded_count, NULL);
     return 0;
+}
+
+/* How far the eye is from a box, rounded down: a lower bound of the
+ * distance to any point of it. Each gap is within an ulp of the larger of
+ * the two coordinates of the exact one, the rest a few roundings: taking
+ * off 1e-9 of the distance and 1e-9 of the largest coordinate leaves it
+ * below the exact distance at any scale. */
+static double distance_to_box(vec3 eye, bbox b)
+{
+    double gap_x = fp_max(fp_max(b.lo.x - eye.x, eye.x - b.hi.x), 0.0);
+    double gap_y = fp_max(fp_max(b.lo.y - eye.y, eye.y - b.hi.y), 0.0);
+    double gap_z = fp_max(fp_max(b.lo.z - eye.z, eye.z - b.hi.z), 0.0);
+    double scale = fp_max(vec3_max_abs(eye), fp_max(vec3_max_abs(b.lo), vec3_max_abs(b.hi)));
+    double d = sqrt(gap_x * gap_x + gap_y * gap_y + gap_z * gap_z) * (1.0 - 1e-9) - 1e-9 * scale;
+    return d > 0.0 ? d : 0.0; /* (a NaN gives 0: never a reason to stop) */
+}
+
+typedef struct item_distance {
+    double distance;
+    uint32_t item;
+} item_distance;
+
+/* Nearer first; equal distances in item order, so that the order is total. */
+static int nearer_first(const void *a, const void *b)
+{
+    const item_distance *p = a, *q = b;
+    if (p->distance != q->distance)
+        return p->distance < q->distance ? -1 : 1;
+    return p->item < q->item ? -1 : p->item > q->item;
+}
+
+/* The eye's buffer, each cell nearest box first, and each entry's distance
+ * from the eye (g->eye_distances): a camera ray stops at the first whose
+ * box is farther than its nearest hit. */
+static int build_eye_buffer(const scene *s, scene_geometry *g, const bbox *boxes, unsigned char *casts)
+{
+    item_distance *sorted = rl_malloc_array((size_t)g->bounded_count, sizeof *sorted);
+    uint32_t *order = rl_malloc_array((size_t)g->bounded_count, sizeof *order);
+    int i;
+    g->eye_distances = rl_malloc_array((size_t)g->bounded_count, sizeof *g->eye_distances);
+    if (!sorted || !order || !g->eye_distances) {
+        free(sorted);
+        free(order);
+        return -1;
+    }
+    g->eye = s->camera.location;
+    for (i = 0; i < g->bounded_count; i++) {
+        g->eye_distances[i] = distance_to_box(g->eye, boxes[i]);
+        sorted[i].distance = g->eye_distances[i];
+        sorted[i].item = (uint32_t)i;
+        casts[i] = 1; /* everything can be seen */
+    }
+    qsort(sorted, (size_t)g->bounded_count, sizeof *sorted, nearer_first);
+    for (i = 0; i < g->bounded_count; i++)
+        order[i] = sorted[i].item;
+    g->eye_buffer = light_buffer_build(g->eye, 0.0, boxes, casts, g->bounded_count, order);
+    free(sorted);
+    free(order);
+    return 0;
+}
+
+/* The buffers of the camera's location (every camera ray starts there:
+ * 4.11.1) and of the point lights. */
+static int build_buffers(const scene *s, scene_geometry *g, const bbox *boxes)
+{
+    unsigned char *casts;
+    int status;
+    if (g->bounded_count == 0)
+        return 0;
+    casts = rl_malloc_array((size_t)g->bounded_count, sizeof *casts);
+    if (!casts || keep_boxes(g, boxes) != 0) {
+        free(casts);
+        return -1;
+    }
+    status = build_eye_buffer(s, g, boxes, casts);
+    if (status == 0)
+        status = build_light_buffers(s, g, boxes, casts);
+    free(casts);
+    return status;
 }
 
 static int build_world(scene *s, scene_geometry *g, const world_options *options, rl_diagnostics *diag, rl_error *err)
@@ -310,7 +403,7 @@ static int build_world(scene *s, scene_geometry *g, const world_options *options
         }
         count_filters(g);
         if (status == 0 && options->use_hierarchy)
-            status = build_light_buffers(s, g, boxes);
+            status = build_buffers(s, g, boxes);
         if (status != 0)
             rl_error_set(err, srcloc_file(s->file), "out of memory building the hierarchy of %d objects",
                          g->bounded_count);
@@ -373,7 +466,7 @@ static inline int entry_hits_plain(const world_entry *e, const ray *r, double tm
 }
 
 /* Does the entry's object meet the ray with tmin < t < tmax? */
-static int entry_intersect(const world_entry *e, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
+static inline int entry_intersect(const world_entry *e, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
 {
     double t;
     if (e->test == ENTRY_OBJECT)
@@ -388,7 +481,7 @@ static int entry_intersect(const world_entry *e, const ray *r, double tmin, doub
  * so far. A hit at exactly that distance is looked for too (the interval
  * is widened by one ulp), so that the earlier object in the file wins a
  * tie whatever order the hierarchy visits them in. */
-static void consider_entry(world_search *ws, const world_entry *e, double tmin, double *tmax)
+static inline void consider_entry(world_search *ws, const world_entry *e, double tmin, double *tmax)
 {
     double limit = ws->found ? fp_next_up(*tmax) : *tmax;
     hit h;
@@ -468,6 +561,59 @@ static void search_hierarchy(const scene_geometry *g, world_search *ws, double t
         at = stack[--top].child;
         entry = stack[top].entry;
     }
+}
+
+/* The eye cell's objects, nearest box first, as search_hierarchy's leaves
+ * would test them, until a box is farther than the nearest hit so far: an
+ * object that costs more than a box test only when the ray reaches its box
+ * before that hit (ties included: the box test is inclusive, like the
+ * hierarchy's, and the stop leaves a margin of 1e-9). */
+static void search_cell(const scene_geometry *g, world_search *ws, const uint32_t *items, uint32_t count,
+                        double *tmax)
+{
+    /* t along the ray is at least distance / |direction| */
+    double per_t = 1.0 / (vec3_length(ws->r->direction) * (1.0 + 1e-9));
+    bvh_ray br;
+    int ray_ready = 0;
+    uint32_t i;
+    for (i = 0; i < count; i++) {
+        const world_entry *e = &g->bounded[items[i]];
+        if (g->eye_distances[items[i]] * per_t > *tmax * (1.0 + 1e-9))
+            return;
+        if (e->test == ENTRY_OBJECT) {
+            double entry;
+            if (!ray_ready) {
+                bvh_ray_init(&br, ws->r);
+                ray_ready = 1;
+            }
+            if (!bvh_ray_hits_bounds(&br, (const double(*)[3])g->bounded_boxes[items[i]], 0.0, *tmax, &entry))
+                continue;
+        }
+        consider_entry(ws, e, 0.0, tmax);
+    }
+}
+
+int scene_intersect_from_eye(const scene *s, const ray *r, hit *out, geom_ctx *ctx)
+{
+    const scene_geometry *g = s->geometry;
+    const uint32_t *items;
+    world_search ws;
+    double tmax = INFINITY;
+    uint32_t count;
+    int i;
+    if (!g || !g->eye_buffer || r->origin.x != g->eye.x || r->origin.y != g->eye.y || r->origin.z != g->eye.z ||
+        !(items = light_buffer_items_along(g->eye_buffer, r->direction, &count)))
+        return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
+    ws.r = r;
+    ws.ctx = ctx;
+    ws.best_rank = 0;
+    ws.found = 0;
+    for (i = 0; i < g->unbounded_count; i++)
+        consider_entry(&ws, &g->unbounded[i], 0.0, &tmax);
+    search_cell(g, &ws, items, count, &tmax);
+    if (ws.found)
+        *out = ws.best;
+    return ws.found;
 }
 
 int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)

@@ -30,6 +30,12 @@ void scene_geometry_free(scene_geometry *g);
  * without the hierarchy. Before scene_prepare: a linear search. */
 int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx);
 
+/* scene_intersect(s, r, 0, infinity, out, ctx), bit for bit, for a ray
+ * from the camera's location (4.11.1; any other ray is passed on to it):
+ * found through the buffer of that location (geom/light_buffer.h), whose
+ * cells list what a ray in each direction may meet. */
+int scene_intersect_from_eye(const scene *s, const ray *r, hit *out, geom_ctx *ctx);
+
 /* For shadow rays (4.9.1, 4.4.9): the light that passes between tmin and
  * tmax, the product of the filters of every shadow-casting surface in
  * between (noshadow surfaces are ignored); black as soon as an opaque one

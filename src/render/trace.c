@@ -163,7 +163,9 @@ static void trace_pending(render_ctx *ctx, const pending_ray *pr, rgb *pixel)
     hit h;
     double fog;
     rgb keep;
-    if (!scene_intersect(ctx->scene, &pr->r, 0.0, INFINITY, &h, &ctx->geom)) {
+    /* depth 1: a camera ray, from the camera's location */
+    if (!(pr->depth == 1 ? scene_intersect_from_eye(ctx->scene, &pr->r, &h, &ctx->geom)
+                         : scene_intersect(ctx->scene, &pr->r, 0.0, INFINITY, &h, &ctx->geom))) {
         /* 4.12.12: with fog, a ray to infinity sees only fog. */
         *pixel = rgb_add(*pixel, rgb_mul(pr->weight, rs->fog_distance > 0.0 ? rs->fog_color : rs->background));
         return;

@@ -4,7 +4,8 @@
  * without repeats, at every scale and for rays to a soft light's disc; lights inside boxes, boxes straddling
  * faces and rays aimed at box corners (on cell edges) included; rays too
  * long for the margins and lights out of range get no answer. Through the
- * world: shadow rays to a point light give scene_transmission's bits. */
+ * world: shadow rays to a point light give scene_transmission's bits, and
+ * camera rays scene_intersect's hits. */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -73,7 +74,7 @@ static void check_cells(double s, double radius, uint64_t seed)
     d.n = 0;
     light = vec3_scale(next_in_cube(&d, 6.0), s);
     make_boxes(&d, s, light, boxes, casts);
-    lb = light_buffer_build(light, radius * s, boxes, casts, BOXES);
+    lb = light_buffer_build(light, radius * s, boxes, casts, BOXES, NULL);
     ck_assert_ptr_nonnull(lb);
     ck_assert_int_ge(light_buffer_resolution(lb), 1);
     for (i = 0; i < rays; i++) {
@@ -141,7 +142,7 @@ START_TEST(test_cells_are_selective)
     unsigned long long listed = 0;
     int i, rays = 2000;
     make_boxes(&d, 1.0, vec3_make(100.0, 100.0, 100.0), boxes, casts);
-    lb = light_buffer_build(light, 0.0, boxes, casts, BOXES);
+    lb = light_buffer_build(light, 0.0, boxes, casts, BOXES, NULL);
     ck_assert_ptr_nonnull(lb);
     for (i = 0; i < rays; i++) {
         uint32_t count;
@@ -163,11 +164,11 @@ START_TEST(test_out_of_range)
     boxes[0] = bbox_make(vec3_make(-1, -1, -1), vec3_make(1, 1, 1));
     boxes[1] = bbox_make(vec3_make(2, 2, 2), vec3_make(3, 3, 3));
     /* a light beyond 1e300, or not finite: no buffer (the hierarchy answers) */
-    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 2e300), 0.0, boxes, casts, 2));
-    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, INFINITY), 0.0, boxes, casts, 2));
-    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, NAN), 0.0, boxes, casts, 2));
-    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 5), 0.0, boxes, casts, 0));
-    lb = light_buffer_build(vec3_make(0, 0, 5), 0.0, boxes, casts, 2);
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 2e300), 0.0, boxes, casts, 2, NULL));
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, INFINITY), 0.0, boxes, casts, 2, NULL));
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, NAN), 0.0, boxes, casts, 2, NULL));
+    ck_assert_ptr_null(light_buffer_build(vec3_make(0, 0, 5), 0.0, boxes, casts, 0, NULL));
+    lb = light_buffer_build(vec3_make(0, 0, 5), 0.0, boxes, casts, 2, NULL);
     ck_assert_ptr_nonnull(lb);
     /* the scale is 5: rays up to 5e5 long are answered, longer ones not */
     ck_assert_ptr_nonnull(light_buffer_items(lb, vec3_make(0, 0, 5 - 4.9e5), 4.9e5, &count));
@@ -192,7 +193,7 @@ START_TEST(test_boxes_around_the_light)
     int i;
     boxes[0] = bbox_make(vec3_make(-1, -1, -1), vec3_make(1, 1, 1)); /* holds the light */
     boxes[1] = bbox_make(vec3_make(4, -1, -1), vec3_make(5, 1, 1));  /* on +x only */
-    lb = light_buffer_build(light, 0.0, boxes, casts, 2);
+    lb = light_buffer_build(light, 0.0, boxes, casts, 2, NULL);
     ck_assert_ptr_nonnull(lb);
     for (i = 0; i < 500; i++) {
         uint32_t count;
@@ -294,6 +295,71 @@ START_TEST(test_world_shadow_rays_match_the_hierarchy)
 }
 END_TEST
 
+static int same_hit(const hit *a, const hit *b)
+{
+    return a->t == b->t && a->object == b->object && a->part == b->part && a->u == b->u && a->v == b->v &&
+           a->flipped == b->flipped;
+}
+
+/* Camera rays: the nearest hit through the eye's buffer is
+ * scene_intersect's, bit for bit (ties to the earlier object included:
+ * coincident spheres), for eyes outside, among and inside the objects, at
+ * several scales; a ray from anywhere else is passed on. */
+START_TEST(test_camera_rays_match_the_hierarchy)
+{
+    static const double eyes[][3] = {{0, -30, 8}, {2, 1, 0.5}, {0.1, 0.2, 0.05}, {0, 0, 60}};
+    static const double scales[] = {1.0, 1e-120, 1e120, 1e-4};
+    double k = scales[_i];
+    scene *s = scene_new("eye.rl");
+    texture *t = calloc(1, sizeof *t);
+    geom_ctx ctx;
+    draw d = {23 + (uint64_t)_i, 0};
+    rl_error err;
+    int i, rays = (int)test_trials(20000, 1000), hits = 0, misses = 0;
+    ck_assert_ptr_nonnull(t);
+    ck_assert_int_eq(texture_init_default(t), 0);
+    for (i = 0; i < 150; i++) {
+        vec3 c = vec3_scale(next_in_cube(&d, 12.0), k);
+        if (i % 3)
+            add_object(s, sphere_new(c, next_range(&d, 0.1, 1.5) * k), t, i + 1);
+        else
+            add_object(s, box_new(c, vec3_add(c, vec3_scale(vec3_make(next_range(&d, 0.1, 2), 0.4, 1), k))), t, i + 1);
+    }
+    add_object(s, sphere_new(vec3_make(0, 0, 0), k), t, 151); /* holds the third eye */
+    add_object(s, sphere_new(vec3_make(0, 0, 0), k), t, 152); /* the same sphere again: a tie every time */
+    s->camera.location = vec3_scale(vec3_make(eyes[_i][0], eyes[_i][1], eyes[_i][2]), k);
+    ck_assert_msg(scene_prepare(s, NULL, &err) == 0, "prepare: %s", err.message);
+    geom_ctx_init(&ctx);
+    for (i = 0; i < rays; i++) {
+        hit a, b;
+        int found_a, found_b;
+        ray r;
+        r.origin = i % 50 == 49 ? vec3_scale(next_in_cube(&d, 5.0), k) : s->camera.location;
+        do /* at random, or towards a point among the objects */
+            r.direction = i % 2 ? next_in_cube(&d, 1.0) : vec3_sub(vec3_scale(next_in_cube(&d, 12.0), k), r.origin);
+        while (vec3_dot(r.direction, r.direction) == 0.0);
+        r.direction = vec3_normalize(r.direction);
+        found_a = scene_intersect_from_eye(s, &r, &a, &ctx);
+        found_b = scene_intersect(s, &r, 0.0, INFINITY, &b, &ctx);
+        ck_assert_msg(found_a == found_b && (!found_a || same_hit(&a, &b)),
+                      "eye %d, ray %d: buffer %d at %.17g (line %d), hierarchy %d at %.17g (line %d)", _i, i, found_a,
+                      found_a ? a.t : 0.0, found_a ? a.object->loc.line : 0, found_b, found_b ? b.t : 0.0,
+                      found_b ? b.object->loc.line : 0);
+        if (found_a)
+            hits++;
+        else
+            misses++;
+    }
+    /* (the third eye is inside a sphere: every ray from it hits) */
+    ck_assert_msg(hits > rays / 20 && (misses > rays / 20 || _i == 2), "%d hits, %d misses: the test is too weak",
+                  hits, misses);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+    texture_free(t);
+    free(t);
+}
+END_TEST
+
 Suite *suite_light_buffer(void)
 {
     Suite *s = suite_create("light_buffer");
@@ -304,6 +370,7 @@ Suite *suite_light_buffer(void)
     tcase_add_test(tc, test_out_of_range);
     tcase_add_test(tc, test_boxes_around_the_light);
     tcase_add_test(tc, test_world_shadow_rays_match_the_hierarchy);
+    tcase_add_loop_test(tc, test_camera_rays_match_the_hierarchy, 0, 4);
     suite_add_tcase(s, tc);
     return s;
 }
