@@ -23,7 +23,7 @@ void lexer_init(lexer *lx, const char *file, const char *source, size_t size)
  * characters other than white space; bytes >= 0x80 are allowed (UTF-8
  * comments and file names). A comment character starts a comment only at
  * the start of a word. */
-enum char_class { CHAR_WORD, CHAR_BLANK, CHAR_LINE_END, CHAR_COMMENT, CHAR_FORBIDDEN };
+enum char_class { CHAR_WORD, CHAR_COMMENT, CHAR_BLANK, CHAR_LINE_END, CHAR_FORBIDDEN };
 
 static const unsigned char char_classes[256] = {
     [0x00] = CHAR_FORBIDDEN, [0x01] = CHAR_FORBIDDEN, [0x02] = CHAR_FORBIDDEN, [0x03] = CHAR_FORBIDDEN,
@@ -86,15 +86,20 @@ static int skip_comment(lexer *lx, rl_error *err)
     return 0;
 }
 
-/* White space and comments before the next token. */
+/* White space and comments before the next token. A run of blanks is
+ * skipped in one loop: most tokens follow one space. */
 static int skip_blanks(lexer *lx, rl_error *err)
 {
-    while (lx->position < lx->size) {
-        switch (char_class(lx, lx->position)) {
-        case CHAR_BLANK:
-            lx->position++;
-            lx->column++;
-            break;
+    const char *source = lx->source;
+    const size_t size = lx->size;
+    for (;;) {
+        size_t i = lx->position;
+        while (i < size && char_classes[(unsigned char)source[i]] == CHAR_BLANK)
+            i++;
+        lexer_skip_to(lx, i);
+        if (i >= size)
+            return 0;
+        switch (char_classes[(unsigned char)source[i]]) {
         case CHAR_LINE_END:
             lexer_end_line(lx);
             break;
@@ -108,16 +113,32 @@ static int skip_blanks(lexer *lx, rl_error *err)
             return 0;
         }
     }
-    return 0;
 }
 
 /* A word runs to white space; comment characters inside it are part of it. */
-static int is_word_byte(int class) { return class == CHAR_WORD || class == CHAR_COMMENT; }
+static int is_word_byte(char c) { return char_classes[(unsigned char)c] <= CHAR_COMMENT; }
+
+/* Where the word from source[i] ends, looking no further than limit: eight
+ * bytes a step while eight remain, so that the bound is checked once for
+ * eight bytes. */
+static size_t word_end(const char *source, size_t i, size_t limit)
+{
+    while (limit - i >= 8) {
+        int k;
+        for (k = 0; k < 8; k++)
+            if (!is_word_byte(source[i + (size_t)k]))
+                return i + (size_t)k;
+        i += 8;
+    }
+    while (i < limit && is_word_byte(source[i]))
+        i++;
+    return i;
+}
 
 int lexer_next(lexer *lx, token *out, rl_error *err)
 {
     const char *source = lx->source;
-    size_t start, i, limit;
+    size_t start, i;
     if (skip_blanks(lx, err) != 0)
         return -1;
     out->loc = lexer_here(lx);
@@ -127,11 +148,9 @@ int lexer_next(lexer *lx, token *out, rl_error *err)
         out->length = 0;
         return 0;
     }
-    start = i = lx->position;
+    start = lx->position;
     /* One byte past the longest word is looked at, no further. */
-    limit = lx->size - start > LEXER_MAX_TOKEN ? start + LEXER_MAX_TOKEN + 1 : lx->size;
-    while (i < limit && is_word_byte(char_classes[(unsigned char)source[i]]))
-        i++;
+    i = word_end(source, start, lx->size - start > LEXER_MAX_TOKEN ? start + LEXER_MAX_TOKEN + 1 : lx->size);
     if (i - start > LEXER_MAX_TOKEN) {
         rl_error_set(err, out->loc, "word longer than %d characters", LEXER_MAX_TOKEN);
         return -1;
@@ -141,7 +160,7 @@ int lexer_next(lexer *lx, token *out, rl_error *err)
         return forbidden_byte(lx, err);
     out->text = lx->source + start;
     out->length = i - start;
-    if (token_is(out, ":end"))
+    if (out->text[0] == ':' && token_is(out, ":end"))
         out->kind = TOKEN_END;
     else if (out->length > 1 && out->text[out->length - 1] == ':')
         out->kind = TOKEN_SECTION;

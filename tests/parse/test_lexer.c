@@ -147,6 +147,46 @@ START_TEST(long_token_refused)
 }
 END_TEST
 
+/* Words of every length from 1 to 20, which the tokenizer scans eight
+ * bytes a step: each one ends where it should, at a blank, a line end, a
+ * refused byte or the end of an unterminated buffer, with comment
+ * characters inside it kept. */
+START_TEST(word_lengths)
+{
+    char text[64];
+    lexer lx;
+    token t;
+    rl_error err;
+    size_t length, i;
+    for (length = 1; length <= 20; length++) {
+        for (i = 0; i < length; i++)
+            text[i] = i % 5 == 3 ? '#' : (char)('a' + (int)(i % 26));
+        text[0] = 'w';
+        memcpy(text + length, "\tx\ny", 4);
+        lexer_init(&lx, "t.rl", text, length + 4);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_msg(t.length == length, "length %u: scanned %u", (unsigned)length, (unsigned)t.length);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_msg(t.length == 1 && t.text[0] == 'x' && t.loc.column == (int)length + 2, "after %u", (unsigned)length);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_int_eq(t.loc.line, 2);
+        ck_assert_uint_eq(t.length, 1);
+        /* the buffer ends with the word (no terminator looked at) */
+        lexer_init(&lx, "t.rl", text, length);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_uint_eq(t.length, length);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_int_eq(t.kind, TOKEN_EOF);
+        /* a refused byte right after it */
+        text[length] = '\x01';
+        lexer_init(&lx, "t.rl", text, length + 1);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), -1);
+        ck_assert_int_eq(err.loc.column, (int)length + 1);
+        ck_assert_ptr_nonnull(strstr(err.message, "invalid character 0x01"));
+    }
+}
+END_TEST
+
 typedef struct number_case {
     const char *text;
     double value;
@@ -267,6 +307,7 @@ Suite *suite_lexer(void)
     tcase_add_test(tc, comment_only_and_empty);
     tcase_add_loop_test(tc, refused_bytes, 0, (int)(sizeof bad_inputs / sizeof bad_inputs[0]));
     tcase_add_test(tc, long_token_refused);
+    tcase_add_test(tc, word_lengths);
     tcase_add_loop_test(tc, numbers_read_exactly, 0, (int)(sizeof good_numbers / sizeof good_numbers[0]));
     tcase_add_test(tc, numbers_match_strtod);
     tcase_add_loop_test(tc, numbers_refused, 0, (int)(sizeof bad_numbers / sizeof bad_numbers[0]));
