@@ -337,6 +337,24 @@ static int convert_with_strtod(const char *s, size_t n, double *value)
     return 0;
 }
 
+/* Four digits read at once (Lemire, "Number Parsing at a Gigabyte per
+ * Second", 2021, 6: eight there, four here): 1 and their value in *value
+ * when p[0..3] are all digits, else 0. The bytes are assembled in text
+ * order, so the arithmetic is the same on every byte order: p[0] is the
+ * low byte. A byte is a digit when its high nibble is 3 and stays 3 after
+ * adding 6; no carry crosses from a byte that passes into the next. */
+static int four_digits(const char *p, uint32_t *value)
+{
+    uint32_t v = (uint32_t)(unsigned char)p[0] | (uint32_t)(unsigned char)p[1] << 8 |
+                 (uint32_t)(unsigned char)p[2] << 16 | (uint32_t)(unsigned char)p[3] << 24;
+    if (((v & 0xf0f0f0f0u) | (((v + 0x06060606u) & 0xf0f0f0f0u) >> 4)) != 0x33333333u)
+        return 0;
+    v -= 0x30303030u;
+    v = v * 10 + (v >> 8); /* bytes 0 and 2: 10 * p[0] + p[1], 10 * p[2] + p[3] */
+    *value = (v & 0xffu) * 100 + ((v >> 16) & 0xffu);
+    return 1;
+}
+
 /* The numbers scene files are mostly made of, [+-] digits [. digits] with
  * at most 18 digits in all, read in one pass: the same value as the general
  * path below (the digits are the mantissa, the fraction digits the negative
@@ -356,7 +374,10 @@ static int number_fast(const char *s, size_t n, double *value)
         mantissa = mantissa * 10 + (unsigned)(*p - '0');
     digits = (int)(p - digits_start);
     if (p < end && *p == '.') {
-        for (digits_start = ++p; p < end && (unsigned)(*p - '0') <= 9u; p++)
+        uint32_t four;
+        for (digits_start = ++p; end - p >= 4 && four_digits(p, &four); p += 4)
+            mantissa = mantissa * 10000 + four; /* wraps only beyond 18 digits, refused below */
+        for (; p < end && (unsigned)(*p - '0') <= 9u; p++)
             mantissa = mantissa * 10 + (unsigned)(*p - '0');
         fraction = (int)(p - digits_start);
     }
