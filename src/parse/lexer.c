@@ -381,24 +381,25 @@ static int number_fast(const char *s, size_t n, double *value)
             mantissa = mantissa * 10 + (unsigned)(*p - '0');
         fraction = (int)(p - digits_start);
     }
-    if (p != end || digits + fraction == 0 || digits + fraction > 18 || fraction > 22 ||
-        mantissa > ((uint64_t)1 << 53))
+    /* 1 to 18 digits (so fraction <= 18 and the power of ten is exact);
+     * a zero mantissa gives +0.0 and, negated, -0.0 */
+    if (p != end || (unsigned)(digits + fraction - 1) > 17u || mantissa > ((uint64_t)1 << 53))
         return -1;
-    if (mantissa == 0) {
-        *value = negative ? -0.0 : 0.0;
-        return 0;
-    }
     v = (double)mantissa / exact_powers_of_ten[fraction];
     *value = negative ? -v : v;
     return 0;
 }
 
-int token_number(const token *t, double *value, const char **why)
+/* Out of line where the compiler allows it: inlined, its registers would
+ * be saved and restored for every number, most of which the fast path
+ * reads. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int number_general(const token *t, double *value, const char **why)
 {
     decimal d;
     double v;
-    if (t->kind == TOKEN_WORD && number_fast(t->text, t->length, value) == 0)
-        return 0;
     if (t->kind != TOKEN_WORD || scan_decimal(t->text, t->length, &d) != 0) {
         *why = "not a number";
         return -1;
@@ -430,6 +431,13 @@ int token_number(const token *t, double *value, const char **why)
     }
     *value = d.negative ? -v : v;
     return 0;
+}
+
+int token_number(const token *t, double *value, const char **why)
+{
+    if (t->kind == TOKEN_WORD && number_fast(t->text, t->length, value) == 0)
+        return 0;
+    return number_general(t, value, why);
 }
 
 int token_integer(const token *t, long *value, const char **why)
