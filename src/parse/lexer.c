@@ -13,8 +13,8 @@ void lexer_init(lexer *lx, const char *file, const char *source, size_t size)
     lx->source = source;
     lx->size = size;
     lx->position = 0;
+    lx->line_start = 0;
     lx->line = 1;
-    lx->column = 1;
     lx->file = file;
 }
 
@@ -37,23 +37,21 @@ static const unsigned char char_classes[256] = {
     [' '] = CHAR_BLANK,      ['#'] = CHAR_COMMENT,    [';'] = CHAR_COMMENT,    ['*'] = CHAR_COMMENT,
     [0x7f] = CHAR_FORBIDDEN};
 
-static int char_class(const lexer *lx, size_t position)
+static srcloc lexer_location(const lexer *lx, size_t position)
 {
-    return char_classes[(unsigned char)lx->source[position]];
+    return srcloc_make(lx->file, lx->line, (int)(position - lx->line_start) + 1);
 }
 
-static srcloc lexer_here(const lexer *lx) { return srcloc_make(lx->file, lx->line, lx->column); }
+static srcloc lexer_here(const lexer *lx) { return lexer_location(lx, lx->position); }
 
 /* Moves past a line end: "\n", "\r\n" and a lone "\r" each end a line. */
 static void lexer_end_line(lexer *lx)
 {
     char c = lx->source[lx->position++];
-    if (c == '\r' && lx->position < lx->size && lx->source[lx->position] == '\n') {
-        lx->column++; /* the '\r' of "\r\n"; the '\n' ends the line */
-        return;
-    }
+    if (c == '\r' && lx->position < lx->size && lx->source[lx->position] == '\n')
+        return; /* the '\r' of "\r\n" is in the line; the '\n' ends it */
     lx->line++;
-    lx->column = 1; /* a line starts at column 1 */
+    lx->line_start = lx->position; /* a line starts at column 1 */
 }
 
 static int forbidden_byte(lexer *lx, rl_error *err)
@@ -66,13 +64,6 @@ static int forbidden_byte(lexer *lx, rl_error *err)
     return -1;
 }
 
-/* Moves to `position` on the same line. */
-static void lexer_skip_to(lexer *lx, size_t position)
-{
-    lx->column += (int)(position - lx->position);
-    lx->position = position;
-}
-
 /* 4.13: a comment runs from its identifier to the end of the line; any
  * byte but NUL may be in it. */
 static int skip_comment(lexer *lx, rl_error *err)
@@ -80,37 +71,37 @@ static int skip_comment(lexer *lx, rl_error *err)
     size_t i = lx->position;
     while (i < lx->size && lx->source[i] != '\n' && lx->source[i] != '\r' && lx->source[i] != '\0')
         i++;
-    lexer_skip_to(lx, i);
+    lx->position = i;
     if (i < lx->size && lx->source[i] == '\0')
         return forbidden_byte(lx, err);
     return 0;
 }
 
-/* White space and comments before the next token. A run of blanks is
- * skipped in one loop: most tokens follow one space. */
+/* White space and comments before the next token: returns 0 with the
+ * position at the token (or the end), or -1. A run of blanks is skipped in
+ * one loop. */
 static int skip_blanks(lexer *lx, rl_error *err)
 {
     const char *source = lx->source;
     const size_t size = lx->size;
     for (;;) {
         size_t i = lx->position;
+        int class;
         while (i < size && char_classes[(unsigned char)source[i]] == CHAR_BLANK)
             i++;
-        lexer_skip_to(lx, i);
+        lx->position = i;
         if (i >= size)
             return 0;
-        switch (char_classes[(unsigned char)source[i]]) {
-        case CHAR_LINE_END:
+        class = char_classes[(unsigned char)source[i]];
+        if (class == CHAR_WORD)
+            return 0;
+        if (class == CHAR_LINE_END)
             lexer_end_line(lx);
-            break;
-        case CHAR_COMMENT:
+        else if (class == CHAR_COMMENT) {
             if (skip_comment(lx, err) != 0)
                 return -1;
-            break;
-        case CHAR_FORBIDDEN:
+        } else {
             return forbidden_byte(lx, err);
-        default:
-            return 0;
         }
     }
 }
@@ -138,27 +129,33 @@ static size_t word_end(const char *source, size_t i, size_t limit)
 int lexer_next(lexer *lx, token *out, rl_error *err)
 {
     const char *source = lx->source;
+    const size_t size = lx->size;
     size_t start, i;
     if (skip_blanks(lx, err) != 0)
         return -1;
-    out->loc = lexer_here(lx);
-    if (lx->position >= lx->size) {
+    start = lx->position;
+    out->loc = lexer_location(lx, start);
+    if (start >= size) {
         out->kind = TOKEN_EOF;
-        out->text = lx->source + lx->size;
+        out->text = source + size;
         out->length = 0;
         return 0;
     }
-    start = lx->position;
     /* One byte past the longest word is looked at, no further. */
-    i = word_end(source, start, lx->size - start > LEXER_MAX_TOKEN ? start + LEXER_MAX_TOKEN + 1 : lx->size);
+    i = word_end(source, start, size - start > LEXER_MAX_TOKEN ? start + LEXER_MAX_TOKEN + 1 : size);
     if (i - start > LEXER_MAX_TOKEN) {
         rl_error_set(err, out->loc, "word longer than %d characters", LEXER_MAX_TOKEN);
         return -1;
     }
-    lexer_skip_to(lx, i);
-    if (i < lx->size && char_class(lx, i) == CHAR_FORBIDDEN)
-        return forbidden_byte(lx, err);
-    out->text = lx->source + start;
+    lx->position = i;
+    if (i < size) {
+        int class = char_classes[(unsigned char)source[i]];
+        if (class == CHAR_FORBIDDEN)
+            return forbidden_byte(lx, err);
+        if (class == CHAR_BLANK)
+            lx->position = i + 1; /* the blank after the word, while its class is at hand */
+    }
+    out->text = source + start;
     out->length = i - start;
     if (out->text[0] == ':' && token_is(out, ":end"))
         out->kind = TOKEN_END;

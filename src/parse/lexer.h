@@ -30,7 +30,8 @@ typedef struct token {
 typedef struct lexer {
     const char *source;
     size_t size, position;
-    int line, column; /* of source[position]; columns count bytes from 1 */
+    size_t line_start; /* where the line of source[position] starts */
+    int line;          /* of source[position]; columns count bytes from 1 at line_start */
     const char *file;
 } lexer;
 
