@@ -17,9 +17,13 @@
 
 /* The items' boxes are sorted with their indices (boxes[i] is the box of
  * item order[i]), so that each pass over a node's items reads memory in
- * order instead of jumping through the index. */
+ * order instead of jumping through the index. During the SAH build each
+ * box's high corner is stored negated (high_negated), which makes binning
+ * a box six minimums (fill_bins). */
 typedef struct build_state {
     bbox *boxes;
+    vec3 *centroids; /* the SAH build's: centroids[i] the centre of boxes[i] */
+    int high_negated;
     int *order;
     bvh_node *nodes; /* grown on demand: leaves of several items need far fewer than 2n - 1 */
     int node_count, node_capacity, item_count;
@@ -57,14 +61,38 @@ static bbox finite_add_point(bbox a, vec3 p) { return finite_union(a, bbox_make(
 
 static vec3 centroid_at(const build_state *st, int position) { return bbox_centre(st->boxes[position]); }
 
+/* An item's box while its high corner is negated. */
+static bbox negated_box_at(const build_state *st, int position)
+{
+    bbox b = st->boxes[position];
+    return bbox_make(b.lo, vec3_neg(b.hi));
+}
+
+/* The SAH build reads each centroid at every level: computed once, kept
+ * beside the box (bbox_centre's value: lo - (-hi) is lo + hi exactly). */
+static vec3 kept_centroid_at(const build_state *st, int position) { return st->centroids[position]; }
+
+/* Negates every item's high corner (again: back). */
+static void negate_high_corners(build_state *st)
+{
+    int i;
+    for (i = 0; i < st->item_count; i++)
+        st->boxes[i].hi = vec3_neg(st->boxes[i].hi);
+    st->high_negated = !st->high_negated;
+}
+
+/* (the SAH build's: it moves the kept centroids too) */
 static void swap_items(build_state *st, int i, int j)
 {
     int index = st->order[i];
     bbox box = st->boxes[i];
+    vec3 centroid = st->centroids[i];
     st->order[i] = st->order[j];
     st->order[j] = index;
     st->boxes[i] = st->boxes[j];
     st->boxes[j] = box;
+    st->centroids[i] = st->centroids[j];
+    st->centroids[j] = centroid;
 }
 
 static range_bounds bounds_of_range(const build_state *st, int begin, int end)
@@ -74,8 +102,9 @@ static range_bounds bounds_of_range(const build_state *st, int begin, int end)
     rb.box = bbox_empty();
     rb.centroids = bbox_empty();
     for (i = begin; i < end; i++) {
-        rb.box = finite_union(rb.box, st->boxes[i]);
-        rb.centroids = finite_add_point(rb.centroids, centroid_at(st, i));
+        bbox box = st->high_negated ? negated_box_at(st, i) : st->boxes[i];
+        rb.box = finite_union(rb.box, box);
+        rb.centroids = finite_add_point(rb.centroids, bbox_centre(box));
     }
     return rb;
 }
@@ -112,37 +141,112 @@ static double bin_scale(const bbox *centroids, int axis)
     return (double)BVH_BINS / extent;
 }
 
+/* A bin's bounds as six lower bounds: the low corner and the negated
+ * high one (lo.x, lo.y, lo.z, -hi.x, -hi.y, -hi.z). Negation is exact, so
+ * max(a, b) is -min(-a, -b) bit for bit, and adding an item's box (its
+ * high corner negated too) is six minimums of one kind. */
+typedef struct bin_bounds {
+    double low[6];
+} bin_bounds;
+
+static bbox bin_box(const bin_bounds *b)
+{
+    return bbox_make(vec3_make(b->low[0], b->low[1], b->low[2]), vec3_make(-b->low[3], -b->low[4], -b->low[5]));
+}
+
+/* Adds a box whose high corner is negated; on a tie the bin keeps its
+ * value (as finite_union does). The twelve values are read before any is
+ * written, in a block without branches: then compilers do the minimums
+ * two at a time (SSE2's minpd, whose rule is the expression's). */
+static void bin_add(bin_bounds *b, const bbox *box)
+{
+    double *low = b->low;
+    double b0 = box->lo.x, b1 = box->lo.y, b2 = box->lo.z, b3 = box->hi.x, b4 = box->hi.y, b5 = box->hi.z;
+    double l0 = low[0], l1 = low[1], l2 = low[2], l3 = low[3], l4 = low[4], l5 = low[5];
+    low[0] = b0 < l0 ? b0 : l0;
+    low[1] = b1 < l1 ? b1 : l1;
+    low[2] = b2 < l2 ? b2 : l2;
+    low[3] = b3 < l3 ? b3 : l3;
+    low[4] = b4 < l4 ? b4 : l4;
+    low[5] = b5 < l5 ? b5 : l5;
+}
+
 /* The items of a node sorted into bins along each axis with an extent. */
 typedef struct binning {
     int active[3];
     double lo[3], scale[3], cost;
-    bbox box[3][BVH_BINS];
+    bin_bounds bounds[3][BVH_BINS];
     int count[3][BVH_BINS];
 } binning;
 
-/* One pass over the items fills the bins of all three axes. */
-static void fill_bins(const build_state *st, int begin, int end, const range_bounds *rb, binning *b)
+/* The union of two bins' bounds: six minimums, each keeping a's value on
+ * a tie (as finite_union does), so that a tied zero keeps its sign. */
+static bin_bounds bounds_union(const bin_bounds *a, const bin_bounds *b)
+{
+    bin_bounds u;
+    int k;
+    for (k = 0; k < 6; k++)
+        u.low[k] = b->low[k] < a->low[k] ? b->low[k] : a->low[k];
+    return u;
+}
+
+/* Items binned a batch at a time: first their bins, then their boxes
+ * added, so that the adding runs without the bin computation's branches. */
+#define FILL_BATCH 64
+
+/* Small nodes and those with an axis without extent: each item's bins,
+ * then its box added, on the active axes only. */
+static void fill_bins_one_by_one(const build_state *st, int begin, int end, binning *b)
 {
     int axis, i;
-    for (axis = 0; axis < 3; axis++) {
-        b->active[axis] = vec3_get(rb->centroids.hi, axis) > vec3_get(rb->centroids.lo, axis);
-        b->lo[axis] = vec3_get(rb->centroids.lo, axis);
-        b->scale[axis] = b->active[axis] ? bin_scale(&rb->centroids, axis) : 0.0;
-        for (i = 0; i < BVH_BINS; i++) {
-            b->box[axis][i] = bbox_empty();
-            b->count[axis][i] = 0;
-        }
-    }
     for (i = begin; i < end; i++) {
-        bbox box = st->boxes[i];
-        vec3 c = bbox_centre(box);
+        const bbox *box = &st->boxes[i];
+        vec3 c = vec3_scale(vec3_sub(box->lo, box->hi), 0.5); /* the kept centroid, from the box */
         for (axis = 0; axis < 3; axis++) {
             int bin;
             if (!b->active[axis])
                 continue;
             bin = centroid_bin(vec3_get(c, axis), b->lo[axis], b->scale[axis]);
-            b->box[axis][bin] = finite_union(b->box[axis][bin], box);
+            bin_add(&b->bounds[axis][bin], box);
             b->count[axis][bin]++;
+        }
+    }
+}
+
+/* One pass over the items fills the bins of all three axes (of those with
+ * an extent: the others are never swept). */
+static void fill_bins(const build_state *st, int begin, int end, const range_bounds *rb, binning *b)
+{
+    int axis, i, k;
+    for (axis = 0; axis < 3; axis++) {
+        b->active[axis] = vec3_get(rb->centroids.hi, axis) > vec3_get(rb->centroids.lo, axis);
+        b->lo[axis] = vec3_get(rb->centroids.lo, axis);
+        b->scale[axis] = b->active[axis] ? bin_scale(&rb->centroids, axis) : 0.0;
+        for (i = 0; i < BVH_BINS; i++) {
+            for (k = 0; k < 6; k++)
+                b->bounds[axis][i].low[k] = INFINITY;
+            b->count[axis][i] = 0;
+        }
+    }
+    if (end - begin < FILL_BATCH || !b->active[0] || !b->active[1] || !b->active[2]) {
+        fill_bins_one_by_one(st, begin, end, b);
+        return;
+    }
+    for (i = begin; i < end; i += FILL_BATCH) {
+        int bins[FILL_BATCH][3];
+        int n = end - i < FILL_BATCH ? end - i : FILL_BATCH, j;
+        for (j = 0; j < n; j++) {
+            vec3 c = kept_centroid_at(st, i + j);
+            bins[j][0] = centroid_bin(c.x, b->lo[0], b->scale[0]);
+            bins[j][1] = centroid_bin(c.y, b->lo[1], b->scale[1]);
+            bins[j][2] = centroid_bin(c.z, b->lo[2], b->scale[2]);
+        }
+        for (j = 0; j < n; j++) {
+            const bbox *box = &st->boxes[i + j];
+            for (axis = 0; axis < 3; axis++) {
+                bin_add(&b->bounds[axis][bins[j][axis]], box);
+                b->count[axis][bins[j][axis]]++;
+            }
         }
     }
 }
@@ -155,35 +259,37 @@ static void fill_bins(const build_state *st, int begin, int end, const range_bou
  * many small nodes near the leaves most bins are empty. */
 static void best_split_on_axis(const build_state *st, const binning *b, int axis, double node_measure, split *best)
 {
-    bbox right_box[BVH_BINS], left = bbox_empty();
-    int right_count[BVH_BINS], filled[BVH_BINS], n = 0, i, left_count = 0;
+    bin_bounds right[BVH_BINS], left;
+    int right_count[BVH_BINS], filled[BVH_BINS], n = 0, i, k, left_count = 0;
     for (i = 0; i < BVH_BINS; i++)
         if (b->count[axis][i] > 0)
             filled[n++] = i;
     if (n < 2)
         return;
-    /* right_box[m], right_count[m]: the bins filled[m ..] */
-    right_box[n - 1] = b->box[axis][filled[n - 1]];
+    /* right[m], right_count[m]: the bins filled[m ..] */
+    right[n - 1] = b->bounds[axis][filled[n - 1]];
     right_count[n - 1] = b->count[axis][filled[n - 1]];
     for (i = n - 2; i >= 1; i--) {
-        right_box[i] = finite_union(right_box[i + 1], b->box[axis][filled[i]]);
+        right[i] = bounds_union(&right[i + 1], &b->bounds[axis][filled[i]]);
         right_count[i] = right_count[i + 1] + b->count[axis][filled[i]];
     }
+    for (k = 0; k < 6; k++)
+        left.low[k] = INFINITY;
     for (i = 0; i + 1 < n; i++) {
         double cost;
-        left = finite_union(left, b->box[axis][filled[i]]);
+        left = bounds_union(&left, &b->bounds[axis][filled[i]]);
         left_count += b->count[axis][filled[i]];
         cost = st->options->traversal_cost +
                st->options->intersection_cost *
-                   (box_measure(left, best->use_area) * left_count +
-                    box_measure(right_box[i + 1], best->use_area) * right_count[i + 1]) /
+                   (box_measure(bin_box(&left), best->use_area) * left_count +
+                    box_measure(bin_box(&right[i + 1]), best->use_area) * right_count[i + 1]) /
                    node_measure;
         if (best->axis < 0 || cost < best->cost) {
             best->axis = axis;
             best->bin = filled[i] + 1; /* the plane just after the bin */
             best->cost = cost;
-            best->left_box = left;
-            best->right_box = right_box[i + 1];
+            best->left_box = bin_box(&left);
+            best->right_box = bin_box(&right[i + 1]);
         }
     }
 }
@@ -222,7 +328,7 @@ static int partition_by_bin(build_state *st, int begin, int end, const range_bou
     right->box = s->right_box;
     left->centroids = right->centroids = bbox_empty();
     while (i <= j) {
-        vec3 c = centroid_at(st, i);
+        vec3 c = kept_centroid_at(st, i);
         if (centroid_bin(vec3_get(c, s->axis), lo, scale) < s->bin) {
             left->centroids = finite_add_point(left->centroids, c);
             i++;
@@ -237,7 +343,7 @@ static int partition_by_bin(build_state *st, int begin, int end, const range_bou
 
 static double centroid_on(const build_state *st, int position, int axis)
 {
-    return vec3_get(centroid_at(st, position), axis);
+    return vec3_get(kept_centroid_at(st, position), axis);
 }
 
 /* Quickselect (Hoare 1961): puts the item whose centroid has rank `middle`
@@ -619,9 +725,16 @@ int bvh_build_in_place(bvh *out, bbox *item_boxes, int item_count, const bvh_bui
     if (options->linear_item_count > 0 && item_count >= options->linear_item_count) {
         if (build_linear(&st) != 0)
             st.out_of_memory = 1;
+    } else if ((st.centroids = rl_malloc_array((size_t)item_count, sizeof *st.centroids)) == NULL) {
+        st.out_of_memory = 1;
     } else {
+        for (i = 0; i < item_count; i++)
+            st.centroids[i] = bbox_centre(item_boxes[i]);
         root = bounds_of_range(&st, 0, item_count);
+        negate_high_corners(&st);
         build_node(&st, 0, 0, item_count, 0, &root);
+        negate_high_corners(&st);
+        free(st.centroids);
     }
     if (st.out_of_memory) {
         free(st.nodes);

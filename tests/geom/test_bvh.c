@@ -434,6 +434,456 @@ static int same_tree(const bvh *a, const bvh *b)
            memcmp(a->order, b->order, (size_t)a->item_count * sizeof *a->order) == 0;
 }
 
+/* ---- the SAH build against a reference ---------------------------------- */
+
+/* The SAH builder as first written, straightforwardly: a box union for
+ * every item, bin and axis, each centroid computed where it is needed. The
+ * builder's faster form (high corners negated, batches, kept centroids)
+ * must make the same nodes in the same order: a different tree would
+ * change which triangle wins an exact tie at a shared edge. */
+/* Wald 2007 finds 16 bins nearly as good as a full sweep. */
+#define REF_BINS 16
+
+/* The items' boxes are sorted with their indices (boxes[i] is the box of
+ * item order[i]), so that each pass over a node's items reads memory in
+ * order instead of jumping through the index. */
+typedef struct ref_build_state {
+    bbox *boxes;
+    int *order;
+    bvh_node *nodes; /* grown on demand: leaves of several items need far fewer than 2n - 1 */
+    int node_count, node_capacity, item_count;
+    int depth;
+    int out_of_memory;
+    const bvh_build_options *options;
+} ref_build_state;
+
+/* The range of centroids along each axis, and the bounds of the boxes. */
+typedef struct ref_range_bounds {
+    bbox box, centroids;
+} ref_range_bounds;
+
+typedef struct ref_split {
+    int axis;     /* -1: no ref_split found */
+    int bin;      /* items in bins below go left */
+    double cost;  /* SAH cost of splitting */
+    int use_area; /* measure with surface area (else with extent sums) */
+    bbox left_box, right_box; /* the children's bounds: unions of their bins */
+} ref_split;
+
+/* Union and point inclusion by plain comparisons: the builder's boxes are
+ * finite, and fmin/fmax (whose NaN rules keep them out of line) took a
+ * fifth of the build time. */
+static double ref_smaller(double a, double b) { return b < a ? b : a; }
+static double ref_larger(double a, double b) { return b > a ? b : a; }
+
+static bbox ref_finite_union(bbox a, bbox b)
+{
+    return bbox_make(vec3_make(ref_smaller(a.lo.x, b.lo.x), ref_smaller(a.lo.y, b.lo.y), ref_smaller(a.lo.z, b.lo.z)),
+                     vec3_make(ref_larger(a.hi.x, b.hi.x), ref_larger(a.hi.y, b.hi.y), ref_larger(a.hi.z, b.hi.z)));
+}
+
+static bbox ref_finite_add_point(bbox a, vec3 p) { return ref_finite_union(a, bbox_make(p, p)); }
+
+static vec3 ref_centroid_at(const ref_build_state *st, int position) { return bbox_centre(st->boxes[position]); }
+
+static void ref_swap_items(ref_build_state *st, int i, int j)
+{
+    int index = st->order[i];
+    bbox box = st->boxes[i];
+    st->order[i] = st->order[j];
+    st->order[j] = index;
+    st->boxes[i] = st->boxes[j];
+    st->boxes[j] = box;
+}
+
+static ref_range_bounds ref_bounds_of_range(const ref_build_state *st, int begin, int end)
+{
+    ref_range_bounds rb;
+    int i;
+    rb.box = bbox_empty();
+    rb.centroids = bbox_empty();
+    for (i = begin; i < end; i++) {
+        rb.box = ref_finite_union(rb.box, st->boxes[i]);
+        rb.centroids = ref_finite_add_point(rb.centroids, ref_centroid_at(st, i));
+    }
+    return rb;
+}
+
+/* The SAH needs a measure of how likely a ray meets a box. Surface area,
+ * except for a node whose box has none (items on a line or a point): then
+ * the sum of extents, which still prefers tight children. */
+static double ref_box_measure(bbox b, int use_area)
+{
+    vec3 d;
+    if (bbox_is_empty(b))
+        return 0.0;
+    if (use_area)
+        return bbox_surface_area(b);
+    d = vec3_sub(b.hi, b.lo);
+    return d.x + d.y + d.z;
+}
+
+/* The bin of a centroid along an axis; the same formula bins and
+ * partitions, so both agree on every item. */
+static int ref_centroid_bin(double c, double lo, double scale)
+{
+    /* Clamped before the conversion: an infinite scale (centroids closer
+     * than 1e-307) would make it undefined, and platforms differ there. */
+    double f = (c - lo) * scale;
+    if (!(f > 0.0))
+        return 0;
+    return f >= REF_BINS ? REF_BINS - 1 : (int)f;
+}
+
+static double ref_bin_scale(const bbox *centroids, int axis)
+{
+    double extent = vec3_get(centroids->hi, axis) - vec3_get(centroids->lo, axis);
+    return (double)REF_BINS / extent;
+}
+
+/* The items of a node sorted into bins along each axis with an extent. */
+typedef struct ref_binning {
+    int active[3];
+    double lo[3], scale[3], cost;
+    bbox box[3][REF_BINS];
+    int count[3][REF_BINS];
+} ref_binning;
+
+/* One pass over the items fills the bins of all three axes. */
+static void ref_fill_bins(const ref_build_state *st, int begin, int end, const ref_range_bounds *rb, ref_binning *b)
+{
+    int axis, i;
+    for (axis = 0; axis < 3; axis++) {
+        b->active[axis] = vec3_get(rb->centroids.hi, axis) > vec3_get(rb->centroids.lo, axis);
+        b->lo[axis] = vec3_get(rb->centroids.lo, axis);
+        b->scale[axis] = b->active[axis] ? ref_bin_scale(&rb->centroids, axis) : 0.0;
+        for (i = 0; i < REF_BINS; i++) {
+            b->box[axis][i] = bbox_empty();
+            b->count[axis][i] = 0;
+        }
+    }
+    for (i = begin; i < end; i++) {
+        bbox box = st->boxes[i];
+        vec3 c = bbox_centre(box);
+        for (axis = 0; axis < 3; axis++) {
+            int bin;
+            if (!b->active[axis])
+                continue;
+            bin = ref_centroid_bin(vec3_get(c, axis), b->lo[axis], b->scale[axis]);
+            b->box[axis][bin] = ref_finite_union(b->box[axis][bin], box);
+            b->count[axis][bin]++;
+        }
+    }
+}
+
+/* The best of the REF_BINS - 1 planes along one axis (Wald 2007, 4.2):
+ * a sweep from the right, then one from the left. An empty bin adds
+ * nothing to a union, and a plane just after an empty bin splits the items
+ * as the one before it did (the same cost, which never wins the strict
+ * comparison), so the sweeps visit only the bins that hold items: in the
+ * many small nodes near the leaves most bins are empty. */
+static void ref_best_split_on_axis(const ref_build_state *st, const ref_binning *b, int axis, double node_measure, ref_split *best)
+{
+    bbox right_box[REF_BINS], left = bbox_empty();
+    int right_count[REF_BINS], filled[REF_BINS], n = 0, i, left_count = 0;
+    for (i = 0; i < REF_BINS; i++)
+        if (b->count[axis][i] > 0)
+            filled[n++] = i;
+    if (n < 2)
+        return;
+    /* right_box[m], right_count[m]: the bins filled[m ..] */
+    right_box[n - 1] = b->box[axis][filled[n - 1]];
+    right_count[n - 1] = b->count[axis][filled[n - 1]];
+    for (i = n - 2; i >= 1; i--) {
+        right_box[i] = ref_finite_union(right_box[i + 1], b->box[axis][filled[i]]);
+        right_count[i] = right_count[i + 1] + b->count[axis][filled[i]];
+    }
+    for (i = 0; i + 1 < n; i++) {
+        double cost;
+        left = ref_finite_union(left, b->box[axis][filled[i]]);
+        left_count += b->count[axis][filled[i]];
+        cost = st->options->traversal_cost +
+               st->options->intersection_cost *
+                   (ref_box_measure(left, best->use_area) * left_count +
+                    ref_box_measure(right_box[i + 1], best->use_area) * right_count[i + 1]) /
+                   node_measure;
+        if (best->axis < 0 || cost < best->cost) {
+            best->axis = axis;
+            best->bin = filled[i] + 1; /* the plane just after the bin */
+            best->cost = cost;
+            best->left_box = left;
+            best->right_box = right_box[i + 1];
+        }
+    }
+}
+
+static ref_split ref_best_sah_split(const ref_build_state *st, int begin, int end, const ref_range_bounds *rb)
+{
+    ref_binning bins;
+    ref_split best;
+    double node_measure;
+    int axis;
+    best.axis = -1;
+    best.bin = 0;
+    best.cost = 0.0;
+    best.use_area = bbox_surface_area(rb->box) > 0.0;
+    node_measure = ref_box_measure(rb->box, best.use_area);
+    if (node_measure == 0.0)
+        return best; /* every item is one point: nothing to separate */
+    ref_fill_bins(st, begin, end, rb, &bins);
+    for (axis = 0; axis < 3; axis++)
+        if (bins.active[axis])
+            ref_best_split_on_axis(st, &bins, axis, node_measure, &best);
+    return best;
+}
+
+/* Moves the items of bins below s->bin to the front; returns the middle.
+ * The children's boxes are the unions of their bins (every item's box went
+ * into the bin of its centroid, which is the bin it is sorted by here), and
+ * their centroid ranges are gathered as the items are sorted, so that no
+ * child needs another pass over its items to find its bounds. */
+static int ref_partition_by_bin(ref_build_state *st, int begin, int end, const ref_range_bounds *rb, const ref_split *s,
+                            ref_range_bounds *left, ref_range_bounds *right)
+{
+    double lo = vec3_get(rb->centroids.lo, s->axis), scale = ref_bin_scale(&rb->centroids, s->axis);
+    int i = begin, j = end - 1;
+    left->box = s->left_box;
+    right->box = s->right_box;
+    left->centroids = right->centroids = bbox_empty();
+    while (i <= j) {
+        vec3 c = ref_centroid_at(st, i);
+        if (ref_centroid_bin(vec3_get(c, s->axis), lo, scale) < s->bin) {
+            left->centroids = ref_finite_add_point(left->centroids, c);
+            i++;
+        } else {
+            right->centroids = ref_finite_add_point(right->centroids, c);
+            ref_swap_items(st, i, j);
+            j--;
+        }
+    }
+    return i;
+}
+
+static double ref_centroid_on(const ref_build_state *st, int position, int axis)
+{
+    return vec3_get(ref_centroid_at(st, position), axis);
+}
+
+/* Quickselect (Hoare 1961): puts the item whose centroid has rank `middle`
+ * along the axis at `middle`, ref_smaller ones before, ref_larger ones after. The
+ * pivot is the median of three, so sorted input stays fast. */
+static void ref_select_median(ref_build_state *st, int begin, int end, int middle, int axis)
+{
+    int lo = begin, hi = end - 1;
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2, i = lo, j = hi;
+        double a = ref_centroid_on(st, lo, axis), b = ref_centroid_on(st, mid, axis), c = ref_centroid_on(st, hi, axis);
+        double pivot = a < b ? (b < c ? b : (a < c ? c : a)) : (a < c ? a : (b < c ? c : b));
+        while (i <= j) {
+            while (ref_centroid_on(st, i, axis) < pivot)
+                i++;
+            while (ref_centroid_on(st, j, axis) > pivot)
+                j--;
+            if (i <= j)
+                ref_swap_items(st, i++, j--);
+        }
+        if (middle <= j)
+            hi = j;
+        else if (middle >= i)
+            lo = i;
+        else
+            return;
+    }
+}
+
+static int ref_largest_axis(bbox b)
+{
+    vec3 d = vec3_sub(b.hi, b.lo);
+    return d.x >= d.y ? (d.x >= d.z ? 0 : 2) : (d.y >= d.z ? 1 : 2);
+}
+
+static void ref_make_leaf(ref_build_state *st, int node, int begin, int end, bbox box)
+{
+    bvh_node_set_box(&st->nodes[node], box);
+    st->nodes[node].first = begin;
+    st->nodes[node].count = end - begin;
+}
+
+/* Where to ref_split [begin, end), or end when it should be a leaf; fills the
+ * children's bounds when it splits. */
+static int ref_choose_split(ref_build_state *st, int begin, int end, int depth, const ref_range_bounds *rb, ref_range_bounds *left,
+                        ref_range_bounds *right)
+{
+    int count = end - begin, max_leaf = st->options->max_leaf_items, middle;
+    ref_split s;
+    if (count <= 1)
+        return end;
+    if (depth < BVH_MEDIAN_DEPTH) {
+        double leaf_cost = st->options->intersection_cost * count;
+        s = ref_best_sah_split(st, begin, end, rb);
+        if (s.axis >= 0 && (s.cost < leaf_cost || count > max_leaf))
+            return ref_partition_by_bin(st, begin, end, rb, &s, left, right);
+        if (count <= max_leaf)
+            return end;
+    }
+    if (count <= max_leaf && depth >= BVH_MEDIAN_DEPTH)
+        return end;
+    /* Too many items and no useful plane (they coincide), or too deep:
+     * halve at the median, which bounds the depth. */
+    middle = begin + count / 2;
+    ref_select_median(st, begin, end, middle, ref_largest_axis(rb->centroids));
+    *left = ref_bounds_of_range(st, begin, middle);
+    *right = ref_bounds_of_range(st, middle, end);
+    return middle;
+}
+
+/* A new node's index, or -1 when the array cannot grow. It grows by half
+ * its size, never beyond 2n - 1 (the most a tree of n items can have). */
+static int ref_new_node(ref_build_state *st)
+{
+    if (st->node_count == st->node_capacity) {
+        int limit = 2 * st->item_count - 1, capacity = st->node_capacity + st->node_capacity / 2 + 16;
+        bvh_node *grown;
+        if (capacity > limit)
+            capacity = limit;
+        grown = capacity > st->node_count ? realloc(st->nodes, (size_t)capacity * sizeof *st->nodes) : NULL;
+        if (!grown) {
+            st->out_of_memory = 1;
+            return -1;
+        }
+        st->nodes = grown;
+        st->node_capacity = capacity;
+    }
+    return st->node_count++;
+}
+
+static void ref_build_node(ref_build_state *st, int node, int begin, int end, int depth, const ref_range_bounds *rb)
+{
+    ref_range_bounds left_rb, right_rb;
+    int middle = ref_choose_split(st, begin, end, depth, rb, &left_rb, &right_rb);
+    int left, right;
+    if (depth > st->depth)
+        st->depth = depth;
+    if (middle == end || middle == begin) {
+        ref_make_leaf(st, node, begin, end, rb->box);
+        return;
+    }
+    /* Nodes are reached by index only: the array may move as it grows. */
+    bvh_node_set_box(&st->nodes[node], rb->box);
+    st->nodes[node].count = 0;
+    left = ref_new_node(st); /* always node + 1: depth-first layout */
+    if (left < 0)
+        return;
+    ref_build_node(st, left, begin, middle, depth + 1, &left_rb);
+    right = ref_new_node(st);
+    if (right < 0)
+        return;
+    st->nodes[node].first = right;
+    ref_build_node(st, right, middle, end, depth + 1, &right_rb);
+}
+
+static int ref_build(bbox *item_boxes, int item_count, const bvh_build_options *options, bvh *out)
+{
+    ref_build_state st;
+    ref_range_bounds root;
+    int i;
+    memset(out, 0, sizeof *out);
+    memset(&st, 0, sizeof st);
+    out->order = malloc((size_t)item_count * sizeof *out->order);
+    for (i = 0; i < item_count; i++)
+        out->order[i] = i;
+    st.boxes = item_boxes;
+    st.order = out->order;
+    st.options = options;
+    st.item_count = item_count;
+    st.node_capacity = item_count;
+    st.nodes = malloc((size_t)item_count * sizeof *st.nodes);
+    ck_assert_int_eq(ref_new_node(&st), 0);
+    root = ref_bounds_of_range(&st, 0, item_count);
+    ref_build_node(&st, 0, 0, item_count, 0, &root);
+    out->nodes = st.nodes;
+    out->node_count = st.node_count;
+    out->item_count = item_count;
+    out->depth = st.depth;
+    return st.out_of_memory ? -1 : 0;
+}
+
+static const bvh_build_options mesh_like_options = {8, 2.0, 1.0, 0};
+
+/* Both builds of the boxes: the same nodes, order and depth, and the boxes
+ * left in the same (leaf) order, bit for bit. */
+static void check_same_as_reference(const bbox *boxes, int count, const char *name)
+{
+    const bvh_build_options *const options[] = {&test_options, &mesh_like_options};
+    int k;
+    for (k = 0; k < 2; k++) {
+        bbox *mine = malloc((size_t)count * sizeof *mine), *theirs = malloc((size_t)count * sizeof *theirs);
+        bvh a, b;
+        memcpy(mine, boxes, (size_t)count * sizeof *mine);
+        memcpy(theirs, boxes, (size_t)count * sizeof *theirs);
+        ck_assert_int_eq(bvh_build_in_place(&a, mine, count, options[k]), 0);
+        ck_assert_int_eq(ref_build(theirs, count, options[k], &b), 0);
+        ck_assert_msg(same_tree(&a, &b), "%s (%d boxes, leaves of %d): %d nodes, the reference %d", name, count,
+                      options[k]->max_leaf_items, a.node_count, b.node_count);
+        ck_assert_msg(memcmp(mine, theirs, (size_t)count * sizeof *mine) == 0, "%s: boxes left in another order",
+                      name);
+        bvh_free(&a);
+        bvh_free(&b);
+        free(mine);
+        free(theirs);
+    }
+}
+
+/* Random boxes (flat ones among them) from 1 to 30 000, around the
+ * builder's batch of 64. */
+static const int reference_counts[] = {1, 2, 3, 9, 63, 64, 65, 129, 1000, 30000};
+#define REFERENCE_COUNTS ((int)(sizeof reference_counts / sizeof reference_counts[0]))
+
+START_TEST(test_sah_build_matches_reference)
+{
+    draw d = {97 + (uint64_t)_i, 0};
+    int count = reference_counts[_i];
+    bbox *boxes = random_boxes(count, &d);
+    check_same_as_reference(boxes, count, "random boxes");
+    free(boxes);
+}
+END_TEST
+
+/* Centroids all at y = 0 (a grid of spheres in a plane: an axis without
+ * extent in every node), and boxes on a coarse grid whose zeros are +0 or
+ * -0 at random, so that bounds tie exactly and the sign of a tied zero
+ * shows which side a union kept. */
+START_TEST(test_sah_build_matches_reference_at_ties)
+{
+    draw d = {4242, 0};
+    int count = 5000, i, k;
+    bbox *boxes = random_boxes(count, &d);
+    for (i = 0; i < count; i++) {
+        double r = 0.5 * (boxes[i].hi.x - boxes[i].lo.x);
+        boxes[i].lo.y = -r;
+        boxes[i].hi.y = r;
+    }
+    check_same_as_reference(boxes, count, "centroids in a plane");
+    for (i = 0; i < count; i++) {
+        double c[6];
+        for (k = 0; k < 3; k++) {
+            double lo = floor(next_unit(&d) * 5.0) - 2.0, hi = lo + floor(next_unit(&d) * 3.0);
+            c[k] = lo == 0.0 && next_unit(&d) < 0.5 ? -0.0 : lo;
+            c[k + 3] = hi == 0.0 && next_unit(&d) < 0.5 ? -0.0 : hi;
+        }
+        boxes[i] = bbox_make(vec3_make(c[0], c[1], c[2]), vec3_make(c[3], c[4], c[5]));
+    }
+    check_same_as_reference(boxes, count, "signed zeros on a grid");
+    for (k = 0; k < AWKWARD_CASES; k++) {
+        int n = awkward_cases[k].count;
+        for (i = 0; i < n; i++)
+            boxes[i] = awkward_box(awkward_cases[k].kind, i);
+        check_same_as_reference(boxes, n, awkward_cases[k].name);
+    }
+    free(boxes);
+}
+END_TEST
+
 /* Below linear_item_count the SAH tree, byte for byte; from it the linear
  * one, valid, exact for rays and the same on every build. */
 START_TEST(test_linear_build_from_the_threshold)
@@ -591,6 +1041,8 @@ Suite *suite_bvh(void)
     tcase_add_test(tc, test_in_place_build_is_the_same_tree);
     tcase_add_loop_test(tc, test_pair_nodes_follow_the_tree, 0, 3 * BUILDER_COUNT);
     tcase_add_test(tc, test_linear_build_from_the_threshold);
+    tcase_add_loop_test(tc, test_sah_build_matches_reference, 0, REFERENCE_COUNTS);
+    tcase_add_test(tc, test_sah_build_matches_reference_at_ties);
     tcase_add_test(tc, test_linear_build_of_four_boxes);
     tcase_add_loop_test(tc, test_slab_cases, 0, (int)(sizeof slab_cases / sizeof slab_cases[0]));
     tcase_add_test(tc, test_flat_box);
