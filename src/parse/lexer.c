@@ -13,8 +13,8 @@ void lexer_init(lexer *lx, const char *file, const char *source, size_t size)
     lx->source = source;
     lx->size = size;
     lx->position = 0;
+    lx->line_start = 0;
     lx->line = 1;
-    lx->column = 1;
     lx->file = file;
 }
 
@@ -23,7 +23,7 @@ void lexer_init(lexer *lx, const char *file, const char *source, size_t size)
  * characters other than white space; bytes >= 0x80 are allowed (UTF-8
  * comments and file names). A comment character starts a comment only at
  * the start of a word. */
-enum char_class { CHAR_WORD, CHAR_BLANK, CHAR_LINE_END, CHAR_COMMENT, CHAR_FORBIDDEN };
+enum char_class { CHAR_WORD, CHAR_COMMENT, CHAR_BLANK, CHAR_LINE_END, CHAR_FORBIDDEN };
 
 static const unsigned char char_classes[256] = {
     [0x00] = CHAR_FORBIDDEN, [0x01] = CHAR_FORBIDDEN, [0x02] = CHAR_FORBIDDEN, [0x03] = CHAR_FORBIDDEN,
@@ -37,23 +37,21 @@ static const unsigned char char_classes[256] = {
     [' '] = CHAR_BLANK,      ['#'] = CHAR_COMMENT,    [';'] = CHAR_COMMENT,    ['*'] = CHAR_COMMENT,
     [0x7f] = CHAR_FORBIDDEN};
 
-static int char_class(const lexer *lx, size_t position)
+static srcloc lexer_location(const lexer *lx, size_t position)
 {
-    return char_classes[(unsigned char)lx->source[position]];
+    return srcloc_make(lx->file, lx->line, (int)(position - lx->line_start) + 1);
 }
 
-static srcloc lexer_here(const lexer *lx) { return srcloc_make(lx->file, lx->line, lx->column); }
+static srcloc lexer_here(const lexer *lx) { return lexer_location(lx, lx->position); }
 
 /* Moves past a line end: "\n", "\r\n" and a lone "\r" each end a line. */
 static void lexer_end_line(lexer *lx)
 {
     char c = lx->source[lx->position++];
-    if (c == '\r' && lx->position < lx->size && lx->source[lx->position] == '\n') {
-        lx->column++; /* the '\r' of "\r\n"; the '\n' ends the line */
-        return;
-    }
+    if (c == '\r' && lx->position < lx->size && lx->source[lx->position] == '\n')
+        return; /* the '\r' of "\r\n" is in the line; the '\n' ends it */
     lx->line++;
-    lx->column = 1; /* a line starts at column 1 */
+    lx->line_start = lx->position; /* a line starts at column 1 */
 }
 
 static int forbidden_byte(lexer *lx, rl_error *err)
@@ -66,13 +64,6 @@ static int forbidden_byte(lexer *lx, rl_error *err)
     return -1;
 }
 
-/* Moves to `position` on the same line. */
-static void lexer_skip_to(lexer *lx, size_t position)
-{
-    lx->column += (int)(position - lx->position);
-    lx->position = position;
-}
-
 /* 4.13: a comment runs from its identifier to the end of the line; any
  * byte but NUL may be in it. */
 static int skip_comment(lexer *lx, rl_error *err)
@@ -80,68 +71,93 @@ static int skip_comment(lexer *lx, rl_error *err)
     size_t i = lx->position;
     while (i < lx->size && lx->source[i] != '\n' && lx->source[i] != '\r' && lx->source[i] != '\0')
         i++;
-    lexer_skip_to(lx, i);
+    lx->position = i;
     if (i < lx->size && lx->source[i] == '\0')
         return forbidden_byte(lx, err);
     return 0;
 }
 
-/* White space and comments before the next token. */
+/* White space and comments before the next token: returns 0 with the
+ * position at the token (or the end), or -1. A run of blanks is skipped in
+ * one loop. */
 static int skip_blanks(lexer *lx, rl_error *err)
 {
-    while (lx->position < lx->size) {
-        switch (char_class(lx, lx->position)) {
-        case CHAR_BLANK:
-            lx->position++;
-            lx->column++;
-            break;
-        case CHAR_LINE_END:
+    const char *source = lx->source;
+    const size_t size = lx->size;
+    for (;;) {
+        size_t i = lx->position;
+        int class;
+        while (i < size && char_classes[(unsigned char)source[i]] == CHAR_BLANK)
+            i++;
+        lx->position = i;
+        if (i >= size)
+            return 0;
+        class = char_classes[(unsigned char)source[i]];
+        if (class == CHAR_WORD)
+            return 0;
+        if (class == CHAR_LINE_END)
             lexer_end_line(lx);
-            break;
-        case CHAR_COMMENT:
+        else if (class == CHAR_COMMENT) {
             if (skip_comment(lx, err) != 0)
                 return -1;
-            break;
-        case CHAR_FORBIDDEN:
+        } else {
             return forbidden_byte(lx, err);
-        default:
-            return 0;
         }
     }
-    return 0;
 }
 
 /* A word runs to white space; comment characters inside it are part of it. */
-static int is_word_byte(int class) { return class == CHAR_WORD || class == CHAR_COMMENT; }
+static int is_word_byte(char c) { return char_classes[(unsigned char)c] <= CHAR_COMMENT; }
+
+/* Where the word from source[i] ends, looking no further than limit: eight
+ * bytes a step while eight remain, so that the bound is checked once for
+ * eight bytes. */
+static size_t word_end(const char *source, size_t i, size_t limit)
+{
+    while (limit - i >= 8) {
+        int k;
+        for (k = 0; k < 8; k++)
+            if (!is_word_byte(source[i + (size_t)k]))
+                return i + (size_t)k;
+        i += 8;
+    }
+    while (i < limit && is_word_byte(source[i]))
+        i++;
+    return i;
+}
 
 int lexer_next(lexer *lx, token *out, rl_error *err)
 {
     const char *source = lx->source;
-    size_t start, i, limit;
+    const size_t size = lx->size;
+    size_t start, i;
     if (skip_blanks(lx, err) != 0)
         return -1;
-    out->loc = lexer_here(lx);
-    if (lx->position >= lx->size) {
+    start = lx->position;
+    out->loc = lexer_location(lx, start);
+    if (start >= size) {
         out->kind = TOKEN_EOF;
-        out->text = lx->source + lx->size;
+        out->text = source + size;
         out->length = 0;
         return 0;
     }
-    start = i = lx->position;
     /* One byte past the longest word is looked at, no further. */
-    limit = lx->size - start > LEXER_MAX_TOKEN ? start + LEXER_MAX_TOKEN + 1 : lx->size;
-    while (i < limit && is_word_byte(char_classes[(unsigned char)source[i]]))
-        i++;
+    i = word_end(source, start, size - start > LEXER_MAX_TOKEN ? start + LEXER_MAX_TOKEN + 1 : size);
     if (i - start > LEXER_MAX_TOKEN) {
         rl_error_set(err, out->loc, "word longer than %d characters", LEXER_MAX_TOKEN);
         return -1;
     }
-    lexer_skip_to(lx, i);
-    if (i < lx->size && char_class(lx, i) == CHAR_FORBIDDEN)
-        return forbidden_byte(lx, err);
-    out->text = lx->source + start;
+    lx->position = i;
+    if (i < size) {
+        int class = char_classes[(unsigned char)source[i]];
+        if (class == CHAR_FORBIDDEN)
+            return forbidden_byte(lx, err);
+        if (class == CHAR_BLANK)
+            lx->position = i + 1; /* the blank after the word, while its class is at hand */
+    }
+    out->text = source + start;
     out->length = i - start;
-    if (token_is(out, ":end"))
+    if (out->text[0] == ':' && token_is(out, ":end"))
         out->kind = TOKEN_END;
     else if (out->length > 1 && out->text[out->length - 1] == ':')
         out->kind = TOKEN_SECTION;
@@ -318,6 +334,24 @@ static int convert_with_strtod(const char *s, size_t n, double *value)
     return 0;
 }
 
+/* Four digits read at once (Lemire, "Number Parsing at a Gigabyte per
+ * Second", 2021, 6: eight there, four here): 1 and their value in *value
+ * when p[0..3] are all digits, else 0. The bytes are assembled in text
+ * order, so the arithmetic is the same on every byte order: p[0] is the
+ * low byte. A byte is a digit when its high nibble is 3 and stays 3 after
+ * adding 6; no carry crosses from a byte that passes into the next. */
+static int four_digits(const char *p, uint32_t *value)
+{
+    uint32_t v = (uint32_t)(unsigned char)p[0] | (uint32_t)(unsigned char)p[1] << 8 |
+                 (uint32_t)(unsigned char)p[2] << 16 | (uint32_t)(unsigned char)p[3] << 24;
+    if (((v & 0xf0f0f0f0u) | (((v + 0x06060606u) & 0xf0f0f0f0u) >> 4)) != 0x33333333u)
+        return 0;
+    v -= 0x30303030u;
+    v = v * 10 + (v >> 8); /* bytes 0 and 2: 10 * p[0] + p[1], 10 * p[2] + p[3] */
+    *value = (v & 0xffu) * 100 + ((v >> 16) & 0xffu);
+    return 1;
+}
+
 /* The numbers scene files are mostly made of, [+-] digits [. digits] with
  * at most 18 digits in all, read in one pass: the same value as the general
  * path below (the digits are the mantissa, the fraction digits the negative
@@ -337,28 +371,32 @@ static int number_fast(const char *s, size_t n, double *value)
         mantissa = mantissa * 10 + (unsigned)(*p - '0');
     digits = (int)(p - digits_start);
     if (p < end && *p == '.') {
-        for (digits_start = ++p; p < end && (unsigned)(*p - '0') <= 9u; p++)
+        uint32_t four;
+        for (digits_start = ++p; end - p >= 4 && four_digits(p, &four); p += 4)
+            mantissa = mantissa * 10000 + four; /* wraps only beyond 18 digits, refused below */
+        for (; p < end && (unsigned)(*p - '0') <= 9u; p++)
             mantissa = mantissa * 10 + (unsigned)(*p - '0');
         fraction = (int)(p - digits_start);
     }
-    if (p != end || digits + fraction == 0 || digits + fraction > 18 || fraction > 22 ||
-        mantissa > ((uint64_t)1 << 53))
+    /* 1 to 18 digits (so fraction <= 18 and the power of ten is exact);
+     * a zero mantissa gives +0.0 and, negated, -0.0 */
+    if (p != end || (unsigned)(digits + fraction - 1) > 17u || mantissa > ((uint64_t)1 << 53))
         return -1;
-    if (mantissa == 0) {
-        *value = negative ? -0.0 : 0.0;
-        return 0;
-    }
     v = (double)mantissa / exact_powers_of_ten[fraction];
     *value = negative ? -v : v;
     return 0;
 }
 
-int token_number(const token *t, double *value, const char **why)
+/* Out of line where the compiler allows it: inlined, its registers would
+ * be saved and restored for every number, most of which the fast path
+ * reads. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int number_general(const token *t, double *value, const char **why)
 {
     decimal d;
     double v;
-    if (t->kind == TOKEN_WORD && number_fast(t->text, t->length, value) == 0)
-        return 0;
     if (t->kind != TOKEN_WORD || scan_decimal(t->text, t->length, &d) != 0) {
         *why = "not a number";
         return -1;
@@ -390,6 +428,13 @@ int token_number(const token *t, double *value, const char **why)
     }
     *value = d.negative ? -v : v;
     return 0;
+}
+
+int token_number(const token *t, double *value, const char **why)
+{
+    if (t->kind == TOKEN_WORD && number_fast(t->text, t->length, value) == 0)
+        return 0;
+    return number_general(t, value, why);
 }
 
 int token_integer(const token *t, long *value, const char **why)

@@ -147,6 +147,46 @@ START_TEST(long_token_refused)
 }
 END_TEST
 
+/* Words of every length from 1 to 20, which the tokenizer scans eight
+ * bytes a step: each one ends where it should, at a blank, a line end, a
+ * refused byte or the end of an unterminated buffer, with comment
+ * characters inside it kept. */
+START_TEST(word_lengths)
+{
+    char text[64];
+    lexer lx;
+    token t;
+    rl_error err;
+    size_t length, i;
+    for (length = 1; length <= 20; length++) {
+        for (i = 0; i < length; i++)
+            text[i] = i % 5 == 3 ? '#' : (char)('a' + (int)(i % 26));
+        text[0] = 'w';
+        memcpy(text + length, "\tx\ny", 4);
+        lexer_init(&lx, "t.rl", text, length + 4);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_msg(t.length == length, "length %u: scanned %u", (unsigned)length, (unsigned)t.length);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_msg(t.length == 1 && t.text[0] == 'x' && t.loc.column == (int)length + 2, "after %u", (unsigned)length);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_int_eq(t.loc.line, 2);
+        ck_assert_uint_eq(t.length, 1);
+        /* the buffer ends with the word (no terminator looked at) */
+        lexer_init(&lx, "t.rl", text, length);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_uint_eq(t.length, length);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), 0);
+        ck_assert_int_eq(t.kind, TOKEN_EOF);
+        /* a refused byte right after it */
+        text[length] = '\x01';
+        lexer_init(&lx, "t.rl", text, length + 1);
+        ck_assert_int_eq(lexer_next(&lx, &t, &err), -1);
+        ck_assert_int_eq(err.loc.column, (int)length + 1);
+        ck_assert_ptr_nonnull(strstr(err.message, "invalid character 0x01"));
+    }
+}
+END_TEST
+
 typedef struct number_case {
     const char *text;
     double value;
@@ -158,6 +198,8 @@ static const number_case good_numbers[] = {
     {"1E-3", 0.001},     {"2.5e+2", 250.0}, {"0.3", 0.3},     {"123456789012345678901234567890", 123456789012345678901234567890.0},
     {"1e300", 1e300},    {"3.14159265358979323846", 3.14159265358979323846}, {"1e-300", 1e-300},
     {"0000.000100", 1e-4}, {"9007199254740993", 9007199254740992.0},
+    /* fractions read four digits at a time: 4, 5, 8 and 12 of them */
+    {"0.1234", 0.1234},  {"-3.96708", -3.96708}, {"1.00000009", 1.00000009}, {".999999999999", .999999999999},
     /* around the 19 significant digits the mantissa holds */
     {"1000000000000000000", 1e18}, {"9999999999999999999", 9999999999999999999.0},
     {"12345678901234567890", 12345678901234567890.0}, {"0000000000000000000000123", 123.0},
@@ -216,7 +258,9 @@ END_TEST
 
 static const char *const bad_numbers[] = {"1e999", "-1e999", "1e-999", "nan", "inf", "-inf", "1.2.3", "1e",
                                           "--1",   "0x10",   "1,5",    "",    ".",   "e5",  "1e+",  "2#x",
-                                          "12abc", "+",      "1 "};
+                                          "12abc", "+",      "1 ",
+                                          /* a non-digit next to '0' or '9' in a group of four */
+                                          "1.12:4", "1.1/34", "0.999:", "0.0/00", "0.1234:", "0.12345/1"};
 
 START_TEST(numbers_refused)
 {
@@ -267,6 +311,7 @@ Suite *suite_lexer(void)
     tcase_add_test(tc, comment_only_and_empty);
     tcase_add_loop_test(tc, refused_bytes, 0, (int)(sizeof bad_inputs / sizeof bad_inputs[0]));
     tcase_add_test(tc, long_token_refused);
+    tcase_add_test(tc, word_lengths);
     tcase_add_loop_test(tc, numbers_read_exactly, 0, (int)(sizeof good_numbers / sizeof good_numbers[0]));
     tcase_add_test(tc, numbers_match_strtod);
     tcase_add_loop_test(tc, numbers_refused, 0, (int)(sizeof bad_numbers / sizeof bad_numbers[0]));
