@@ -56,7 +56,7 @@ typedef struct bvh_build_options {
  * differ. Several times faster than the SAH build, with a tree that costs
  * rays somewhat more, so only trees of at least this many items use it
  * (docs/geometry-mesh.md, "The bounding volume hierarchy"). */
-#define BVH_LINEAR_ITEM_COUNT 262144
+#define BVH_LINEAR_ITEM_COUNT 65536
 
 /* The tree is never deeper than this: below BVH_MEDIAN_DEPTH the builder
  * splits at the median, which halves the item count, so the depth stays
