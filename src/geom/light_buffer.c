@@ -36,7 +36,7 @@
 #define MARGIN_OF_SCALE 1e-9 /* m = 1e-9 S */
 #define REACH_OF_SCALE 1e5   /* rays up to 1e5 S long */
 #define CELL_WIDENING 1e-9   /* in u and v */
-#define MIN_RESOLUTION 128
+#define MIN_RESOLUTION 64
 #define MAX_RESOLUTION 256
 /* A cell list may hold an item many times over the cells; when the lists
  * would pass this many entries per item (plus one per cell), the cells are
@@ -148,14 +148,17 @@ static size_t count_entries(const relative_box *boxes, const unsigned char *cast
     return total;
 }
 
-/* Counting pass (fill 0: starts[k + 1] += entries) or filling pass (fill
- * 1: each item into its cells, in the order given). */
+/* Counting pass (fill 0: starts[k] += entries) or filling pass (fill 1:
+ * starts[k] holds the end of cell k; each item, last first, goes into the
+ * place before it, so that starts[k] ends as the start of cell k and every
+ * cell is in the order given). */
 static void place_items(light_buffer *lb, const relative_box *boxes, const unsigned char *casts, int count,
-                        const uint32_t *order, uint32_t *cursor, int fill)
+                        const uint32_t *order, int fill)
 {
     int m, n, face, i, j, resolution = lb->resolution;
     for (m = 0; m < count; m++) {
-        n = order ? (int)order[m] : m;
+        int at = fill ? count - 1 - m : m;
+        n = order ? (int)order[at] : at;
         if (!casts[n])
             continue;
         for (face = 0; face < FACES; face++) {
@@ -166,9 +169,9 @@ static void place_items(light_buffer *lb, const relative_box *boxes, const unsig
                 for (i = r.i0; i <= r.i1; i++) {
                     size_t k = cell_index(face, i, j, resolution);
                     if (fill)
-                        lb->items[cursor[k]++] = (uint32_t)n;
+                        lb->items[--lb->starts[k]] = (uint32_t)n;
                     else
-                        lb->starts[k + 1]++;
+                        lb->starts[k]++;
                 }
         }
     }
@@ -198,7 +201,6 @@ static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigne
                       const uint32_t *order)
 {
     size_t cells, total, k, limit = (size_t)ENTRIES_PER_ITEM * (size_t)count;
-    uint32_t *cursor;
     for (;;) {
         cells = (size_t)FACES * (size_t)lb->resolution * (size_t)lb->resolution;
         total = count_entries(boxes, casts, count, lb->resolution, limit + 4 * cells);
@@ -210,18 +212,13 @@ static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigne
         return -1;
     lb->starts = calloc(cells + 1, sizeof *lb->starts);
     lb->items = rl_malloc_array(total > 0 ? total : 1, sizeof *lb->items);
-    cursor = rl_malloc_array(cells, sizeof *cursor);
-    if (!lb->starts || !lb->items || !cursor) {
-        free(cursor);
+    if (!lb->starts || !lb->items)
         return -1;
-    }
-    place_items(lb, boxes, casts, count, order, NULL, 0);
-    for (k = 0; k < cells; k++) {
-        lb->starts[k + 1] += lb->starts[k];
-        cursor[k] = lb->starts[k];
-    }
-    place_items(lb, boxes, casts, count, order, cursor, 1);
-    free(cursor);
+    place_items(lb, boxes, casts, count, order, 0);
+    for (k = 1; k < cells; k++)
+        lb->starts[k] += lb->starts[k - 1]; /* the end of cell k */
+    lb->starts[cells] = (uint32_t)total;
+    place_items(lb, boxes, casts, count, order, 1);
     return 0;
 }
 
