@@ -152,6 +152,11 @@ typedef struct texture {
     warp warp;        /* transform: inside the texture */
     image_map *image; /* NULL when the texture has no image section; owned
                          (malloc'd), freed by texture_free */
+    /* Set by texture_prepare (scene_prepare runs it on every texture of the
+     * scene): 1 when the texture is uniform, with its colour; 0 otherwise
+     * or not prepared (texture_init_default and texture_copy clear it). */
+    int prepared_uniform;
+    rgb prepared_color;
 } texture;
 
 /* The hard-coded defaults of 4.4: colour 1 0.3 0 (to black), pattern none,
@@ -174,5 +179,10 @@ rgb texture_color_at(const texture *t, vec3 p);
  * texture_uniform_color, which is texture_color_at's at every point. */
 int texture_is_uniform(const texture *t);
 rgb texture_uniform_color(const texture *t);
+
+/* Caches whether the texture is uniform and its colour (texture_uniform_
+ * color's, the same bits), for the tracer to read without a call; to be
+ * run again after any change to the texture. */
+void texture_prepare(texture *t);
 
 #endif

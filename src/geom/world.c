@@ -417,6 +417,9 @@ static int build_world(scene *s, scene_geometry *g, const world_options *options
 int scene_prepare_with_options(scene *s, const world_options *options, rl_diagnostics *diag, rl_error *err)
 {
     scene_geometry *g;
+    int i;
+    for (i = 0; i < s->texture_count; i++)
+        texture_prepare(s->textures[i]);
     scene_geometry_free(s->geometry);
     s->geometry = NULL;
     g = geometry_new(s->object_count);

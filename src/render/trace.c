@@ -182,10 +182,14 @@ static void trace_pending(render_ctx *ctx, const pending_ray *pr, rgb *pixel)
         *pixel = rgb_add(*pixel, rgb_mul(keep, rgb_scale(base, facing)));
         return;
     }
-    /* A texture of one colour needs no point in texture space. */
-    sp.color = texture_is_uniform(sp.texture)
-                   ? texture_uniform_color(sp.texture)
-                   : texture_color_at(sp.texture, affine_point(&h.object->world_to_texture, sp.point));
+    /* A texture of one colour needs no point in texture space (and once
+     * prepared, no call). */
+    if (sp.texture->prepared_uniform)
+        sp.color = sp.texture->prepared_color;
+    else if (texture_is_uniform(sp.texture))
+        sp.color = texture_uniform_color(sp.texture);
+    else
+        sp.color = texture_color_at(sp.texture, affine_point(&h.object->world_to_texture, sp.point));
     *pixel = rgb_add(*pixel, rgb_mul(keep, local_light(ctx, pr, &sp)));
     spawn_children(ctx, pr, &sp, keep);
 }

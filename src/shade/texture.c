@@ -39,6 +39,7 @@ static int copy_image_map(texture *dst, const image_map *src)
 int texture_copy(texture *dst, const texture *src)
 {
     *dst = *src;
+    dst->prepared_uniform = 0; /* the copy may be changed */
     dst->map.entries = NULL;
     dst->map.count = 0;
     warp_init(&dst->warp);
@@ -81,3 +82,9 @@ int texture_is_uniform(const texture *t) { return t->pattern == PATTERN_NONE && 
 
 /* 4.4.3.13: pattern none takes the colour at index 0. */
 rgb texture_uniform_color(const texture *t) { return colormap_lookup(&t->map, 0.0); }
+
+void texture_prepare(texture *t)
+{
+    t->prepared_uniform = texture_is_uniform(t);
+    t->prepared_color = t->prepared_uniform ? texture_uniform_color(t) : rgb_make(0.0, 0.0, 0.0);
+}

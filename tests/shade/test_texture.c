@@ -1,9 +1,11 @@
-/* 4.4 textures: the defaults, deep copies, and texture_color_at (the
- * texture's transforms, turbulence, image or pattern and colormap). */
+/* 4.4 textures: the defaults, deep copies, texture_color_at (the
+ * texture's transforms, turbulence, image or pattern and colormap) and the
+ * uniform colour texture_prepare caches. */
 #include <check.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "raylab/texture.h"
 #include "support.h"
@@ -211,6 +213,38 @@ START_TEST(copy_without_image)
 }
 END_TEST
 
+/* texture_prepare caches texture_uniform_color's bits for a texture of one
+ * colour (a -0 in the colormap included), nothing for a pattern or
+ * an image; a copy starts unprepared. */
+START_TEST(prepare_caches_the_uniform_colour)
+{
+    static const colormap_entry signed_zero[2] = {{0.0, {-0.0, 0.25, 1.0 / 3.0}}, {1.0, {0, 1, 0}}};
+    texture t, c;
+    rgb want;
+    ck_assert_int_eq(texture_init_default(&t), 0);
+    ck_assert_int_eq(t.prepared_uniform, 0);
+    ck_assert_int_eq(colormap_set(&t.map, signed_zero, 2), 0);
+    texture_prepare(&t);
+    want = texture_uniform_color(&t);
+    ck_assert_int_eq(t.prepared_uniform, 1);
+    ck_assert(memcmp(&t.prepared_color, &want, sizeof want) == 0);
+    ck_assert(t.prepared_color.g == 0.25 && t.prepared_color.b == 1.0 / 3.0);
+    ck_assert_int_eq(texture_copy(&c, &t), 0);
+    ck_assert_int_eq(c.prepared_uniform, 0);
+    texture_free(&c);
+    set_blue_green_checker(&t);
+    texture_prepare(&t);
+    ck_assert_int_eq(t.prepared_uniform, 0);
+    t.pattern = PATTERN_NONE;
+    attach_quad(&t, 1);
+    texture_prepare(&t);
+    ck_assert_int_eq(t.prepared_uniform, 0);
+    free(t.image);
+    t.image = NULL;
+    texture_free(&t);
+}
+END_TEST
+
 Suite *suite_texture(void)
 {
     Suite *s = suite_create("texture");
@@ -224,6 +258,7 @@ Suite *suite_texture(void)
     tcase_add_test(tc, texture_and_image_transforms);
     tcase_add_test(tc, copy_is_deep_but_shares_the_raster);
     tcase_add_test(tc, copy_without_image);
+    tcase_add_test(tc, prepare_caches_the_uniform_colour);
     suite_add_tcase(s, tc);
     return s;
 }
