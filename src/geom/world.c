@@ -321,17 +321,33 @@ static double distance_to_box(vec3 eye, bbox b)
 }
 
 typedef struct item_distance {
-    double distance;
+    uint64_t key; /* the distance's bits: distances are >= +0, so they order as integers */
     uint32_t item;
 } item_distance;
 
-/* Nearer first; equal distances in item order, so that the order is total. */
-static int nearer_first(const void *a, const void *b)
+/* Nearer first, equal distances in item order (a is in item order): a
+ * least-significant-digit radix sort, stable, eight passes of a byte.
+ * Returns the sorted array (a or spare). */
+static item_distance *sort_nearer_first(item_distance *a, item_distance *spare, size_t n)
 {
-    const item_distance *p = a, *q = b;
-    if (p->distance != q->distance)
-        return p->distance < q->distance ? -1 : 1;
-    return p->item < q->item ? -1 : p->item > q->item;
+    int pass;
+    for (pass = 0; pass < 8; pass++) {
+        int shift = 8 * pass;
+        size_t counts[256], i, sum = 0;
+        item_distance *t;
+        memset(counts, 0, sizeof counts);
+        for (i = 0; i < n; i++)
+            counts[(a[i].key >> shift) & 0xff]++;
+        for (i = 0; i < 256; i++) {
+            size_t c = counts[i];
+            counts[i] = sum;
+            sum += c;
+        }
+        for (i = 0; i < n; i++)
+            spare[counts[(a[i].key >> shift) & 0xff]++] = a[i];
+        t = a, a = spare, spare = t;
+    }
+    return a;
 }
 
 /* The eye's buffer, each cell nearest box first, and each entry's distance
@@ -339,29 +355,30 @@ static int nearer_first(const void *a, const void *b)
  * box is farther than its nearest hit. */
 static int build_eye_buffer(const scene *s, scene_geometry *g, const bbox *boxes, unsigned char *casts)
 {
-    item_distance *sorted = rl_malloc_array((size_t)g->bounded_count, sizeof *sorted);
-    uint32_t *order = rl_malloc_array((size_t)g->bounded_count, sizeof *order);
-    int i;
-    g->eye_distances = rl_malloc_array((size_t)g->bounded_count, sizeof *g->eye_distances);
-    if (!sorted || !order || !g->eye_distances) {
-        free(sorted);
-        free(order);
-        return -1;
+    size_t n = (size_t)g->bounded_count;
+    item_distance *pairs = rl_malloc_array(n, sizeof *pairs), *spare = rl_malloc_array(n, sizeof *spare), *sorted;
+    uint32_t *order = rl_malloc_array(n, sizeof *order);
+    size_t i;
+    int status = -1;
+    g->eye_distances = rl_malloc_array(n, sizeof *g->eye_distances);
+    if (pairs && spare && order && g->eye_distances) {
+        g->eye = s->camera.location;
+        for (i = 0; i < n; i++) {
+            g->eye_distances[i] = distance_to_box(g->eye, boxes[i]);
+            memcpy(&pairs[i].key, &g->eye_distances[i], sizeof pairs[i].key);
+            pairs[i].item = (uint32_t)i;
+            casts[i] = 1; /* everything can be seen */
+        }
+        sorted = sort_nearer_first(pairs, spare, n);
+        for (i = 0; i < n; i++)
+            order[i] = sorted[i].item;
+        g->eye_buffer = light_buffer_build(g->eye, 0.0, boxes, casts, g->bounded_count, order);
+        status = 0;
     }
-    g->eye = s->camera.location;
-    for (i = 0; i < g->bounded_count; i++) {
-        g->eye_distances[i] = distance_to_box(g->eye, boxes[i]);
-        sorted[i].distance = g->eye_distances[i];
-        sorted[i].item = (uint32_t)i;
-        casts[i] = 1; /* everything can be seen */
-    }
-    qsort(sorted, (size_t)g->bounded_count, sizeof *sorted, nearer_first);
-    for (i = 0; i < g->bounded_count; i++)
-        order[i] = sorted[i].item;
-    g->eye_buffer = light_buffer_build(g->eye, 0.0, boxes, casts, g->bounded_count, order);
-    free(sorted);
+    free(pairs);
+    free(spare);
     free(order);
-    return 0;
+    return status;
 }
 
 /* The buffers of the camera's location (every camera ray starts there:
@@ -377,7 +394,8 @@ static int build_buffers(const scene *s, scene_geometry *g, const bbox *boxes)
         free(casts);
         return -1;
     }
-    status = build_eye_buffer(s, g, boxes, casts);
+    /* (the sort reads distances as the integers of their bits: binary64) */
+    status = FP_BINARY64 ? build_eye_buffer(s, g, boxes, casts) : 0;
     if (status == 0)
         status = build_light_buffers(s, g, boxes, casts);
     free(casts);
