@@ -111,10 +111,6 @@ function(raylab_target_options target)
   # their strict mode, a POSIX call outside the platform layer fails here.
   target_compile_options(${target} PRIVATE -Wall -Wextra -pedantic -ffp-contract=off
                                            -Werror=implicit-function-declaration)
-  # sqrt and the other maths functions need not set errno (nothing reads it
-  # after them): sqrt becomes one instruction with no check and no call.
-  # Every result is the same bits; this is not -ffast-math, which we never use.
-  target_compile_options(${target} PRIVATE -fno-math-errno)
   if(RAYLAB_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -172,8 +172,10 @@ PROFILE_RULES = [
     ("parsing", r"src/parse/", None),
     ("traversal", r"src/geom/bvh\.c$", r"^bvh_ray_"),
     ("hierarchy build and preparation", r"src/geom/bvh\.c$", None),
-    ("traversal", r"src/geom/world\.c$", r"^(entry_intersect|consider_entry|search_|enters_root|scene_intersect|"
-     r"filter_through|blocks|transmi|scene_transmission)"),
+    ("traversal", r"src/geom/world\.c$", r"^(entry_intersect|entry_hits_plain|consider_entry|search_|enters_root|"
+     r"scene_intersect|filter_through|blocks|transmi|scene_transmission|scene_light_transmission)"),
+    ("traversal", r"src/geom/light_buffer\.c$", r"^(items_in_direction|light_buffer_items|cell_of|cell_index)"),
+    ("hierarchy build and preparation", r"src/geom/light_buffer\.c$", None),
     ("hierarchy build and preparation", r"src/geom/world\.c$", None),
     ("traversal", r"src/geom/bvh\.h$", None),
     ("traversal", r"src/geom/trianglelist\.c$", r"^(mesh_search_init|search_|mesh_hit|trianglelist_intersect|"
