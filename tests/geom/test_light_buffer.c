@@ -90,9 +90,11 @@ static void check_cells(double s, double radius, uint64_t seed)
         r.origin = origin;
         r.direction = vec3_scale(delta, 1.0 / distance);
         items = light_buffer_items(lb, origin, distance, &count);
-        ck_assert_msg(items != NULL, "scale %g, ray %d: no answer", s, i);
+        if (items == NULL)
+            ck_abort_msg("scale %g, ray %d: no answer", s, i);
         for (k = 1; k < count; k++)
-            ck_assert_msg(items[k - 1] < items[k], "scale %g, ray %d: the cell is not in increasing order", s, i);
+            if (items[k - 1] >= items[k])
+                ck_abort_msg("scale %g, ray %d: the cell is not in increasing order", s, i);
         bvh_ray_init(&br, &r);
         for (n = 0, k = 0; n < BOXES; n++) {
             double entry;
@@ -100,13 +102,14 @@ static void check_cells(double s, double radius, uint64_t seed)
             while (k < count && items[k] < (uint32_t)n)
                 k++;
             in_cell = k < count && items[k] == (uint32_t)n;
-            ck_assert_msg(casts[n] || !in_cell, "scale %g, ray %d: box %d casts no shadow but is in the cell", s, i,
-                          n);
+            if (!casts[n] && in_cell)
+                ck_abort_msg("scale %g, ray %d: box %d casts no shadow but is in the cell", s, i, n);
             if (!casts[n] || !bvh_ray_hits_bbox(&br, boxes[n], 0.0, distance, &entry))
                 continue;
             met++;
-            ck_assert_msg(in_cell, "scale %g, ray %d from (%.17g %.17g %.17g): meets box %d, not in its cell", s, i,
-                          origin.x, origin.y, origin.z, n);
+            if (!in_cell)
+                ck_abort_msg("scale %g, ray %d from (%.17g %.17g %.17g): meets box %d, not in its cell", s, i, origin.x,
+                             origin.y, origin.z, n);
         }
     }
     ck_assert_msg(met > rays / 2, "scale %g: only %d boxes met by %d rays: the test is too weak", s, met, rays);
@@ -147,7 +150,8 @@ START_TEST(test_cells_are_selective)
     for (i = 0; i < rays; i++) {
         uint32_t count;
         vec3 origin = vec3_make(next_range(&d, -15, 15), next_range(&d, -15, 15), -12.0);
-        ck_assert_ptr_nonnull(light_buffer_items(lb, origin, vec3_length(vec3_sub(light, origin)), &count));
+        if (!light_buffer_items(lb, origin, vec3_length(vec3_sub(light, origin)), &count))
+            ck_abort_msg("ray %d: no answer", i);
         listed += count;
     }
     ck_assert_msg(listed < (unsigned long long)rays * BOXES / 4, "%llu boxes listed for %d rays", listed, rays);
@@ -272,9 +276,9 @@ START_TEST(test_world_shadow_rays_match_the_hierarchy)
         before = ctx.tests[SHAPE_SPHERE] + ctx.tests[SHAPE_BOX];
         b = scene_transmission(s, &r, 0.0, distance, &ctx);
         tests_hierarchy += ctx.tests[SHAPE_SPHERE] + ctx.tests[SHAPE_BOX] - before;
-        ck_assert_msg(a.r == b.r && a.g == b.g && a.b == b.b,
-                      "light %d, ray %d: buffer (%.17g %.17g %.17g), hierarchy (%.17g %.17g %.17g)", light_index, i,
-                      a.r, a.g, a.b, b.r, b.g, b.b);
+        if (!(a.r == b.r && a.g == b.g && a.b == b.b))
+            ck_abort_msg("light %d, ray %d: buffer (%.17g %.17g %.17g), hierarchy (%.17g %.17g %.17g)", light_index, i,
+                         a.r, a.g, a.b, b.r, b.g, b.b);
         if (rgb_is_black(a))
             black++;
         else if (a.r == 1.0 && a.g == 1.0 && a.b == 1.0)
@@ -341,10 +345,10 @@ START_TEST(test_camera_rays_match_the_hierarchy)
         r.direction = vec3_normalize(r.direction);
         found_a = scene_intersect_from_eye(s, &r, &a, &ctx);
         found_b = scene_intersect(s, &r, 0.0, INFINITY, &b, &ctx);
-        ck_assert_msg(found_a == found_b && (!found_a || same_hit(&a, &b)),
-                      "eye %d, ray %d: buffer %d at %.17g (line %d), hierarchy %d at %.17g (line %d)", _i, i, found_a,
-                      found_a ? a.t : 0.0, found_a ? a.object->loc.line : 0, found_b, found_b ? b.t : 0.0,
-                      found_b ? b.object->loc.line : 0);
+        if (!(found_a == found_b && (!found_a || same_hit(&a, &b))))
+            ck_abort_msg("eye %d, ray %d: buffer %d at %.17g (line %d), hierarchy %d at %.17g (line %d)", _i, i,
+                         found_a, found_a ? a.t : 0.0, found_a ? a.object->loc.line : 0, found_b, found_b ? b.t : 0.0,
+                         found_b ? b.object->loc.line : 0);
         if (found_a)
             hits++;
         else
