@@ -30,6 +30,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "util/fp.h"
 #include "util/grow.h"
 
 #define FACES 6
@@ -39,9 +40,11 @@
 #define MIN_RESOLUTION 64
 #define MAX_RESOLUTION 256
 /* A cell list may hold an item many times over the cells; when the lists
- * would pass this many entries per item (plus one per cell), the cells are
- * made coarser, so that memory grows with the scene, never beyond. */
+ * would pass this many entries per item plus ENTRIES_PER_CELL a cell, the
+ * cells are made coarser, so that memory grows with the scene, never
+ * beyond. */
 #define ENTRIES_PER_ITEM 32
+#define ENTRIES_PER_CELL 4
 
 struct light_buffer {
     vec3 light;
@@ -184,9 +187,7 @@ static double scene_scale(vec3 light, const bbox *boxes, int count)
     double scale = vec3_max_abs(light);
     int n;
     for (n = 0; n < count; n++) {
-        double lo = vec3_max_abs(boxes[n].lo), hi = vec3_max_abs(boxes[n].hi);
-        scale = lo > scale ? lo : scale;
-        scale = hi > scale ? hi : scale;
+        scale = fp_max(fp_max(vec3_max_abs(boxes[n].lo), vec3_max_abs(boxes[n].hi)), scale);
     }
     return isfinite(scale) ? scale : 0.0;
 }
@@ -203,8 +204,8 @@ static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigne
     size_t cells, total, k, limit = (size_t)ENTRIES_PER_ITEM * (size_t)count;
     for (;;) {
         cells = (size_t)FACES * (size_t)lb->resolution * (size_t)lb->resolution;
-        total = count_entries(boxes, casts, count, lb->resolution, limit + 4 * cells);
-        if (total <= limit + 4 * cells || lb->resolution == 1)
+        total = count_entries(boxes, casts, count, lb->resolution, limit + ENTRIES_PER_CELL * cells);
+        if (total <= limit + ENTRIES_PER_CELL * cells || lb->resolution == 1)
             break;
         lb->resolution /= 2;
     }

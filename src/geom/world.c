@@ -66,7 +66,7 @@ struct scene_geometry {
     /* With the buffers: the box of each bounded entry, so that an object
      * of a cell that costs more than a box test is tested only when the
      * ray meets its box (as the hierarchy's leaves are). */
-    double (*bounded_boxes)[2][3];
+    bvh_node *bounded_boxes; /* (only their bounds are used) */
     /* The buffer of the camera's location, where every camera ray starts:
      * its cells list what a ray in each direction may meet. */
     light_buffer *eye_buffer;
@@ -274,11 +274,8 @@ static int keep_boxes(scene_geometry *g, const bbox *boxes)
     g->bounded_boxes = rl_malloc_array((size_t)g->bounded_count, sizeof *g->bounded_boxes);
     if (!g->bounded_boxes)
         return -1;
-    for (i = 0; i < g->bounded_count; i++) {
-        g->bounded_boxes[i][0][0] = boxes[i].lo.x, g->bounded_boxes[i][0][1] = boxes[i].lo.y;
-        g->bounded_boxes[i][0][2] = boxes[i].lo.z, g->bounded_boxes[i][1][0] = boxes[i].hi.x;
-        g->bounded_boxes[i][1][1] = boxes[i].hi.y, g->bounded_boxes[i][1][2] = boxes[i].hi.z;
-    }
+    for (i = 0; i < g->bounded_count; i++)
+        bvh_node_set_box(&g->bounded_boxes[i], boxes[i]);
     return 0;
 }
 
@@ -584,6 +581,23 @@ static void search_hierarchy(const scene_geometry *g, world_search *ws, double t
     }
 }
 
+/* Should a cell's entry be tested? A plain sphere or plane costs about a
+ * box test: always; anything else only when the ray meets its box between
+ * tmin and tmax (inclusive, like the hierarchy's tests; a hit lies in the
+ * box). br is prepared on the first box test (*ray_ready). */
+static inline int cell_entry_reached(const scene_geometry *g, uint32_t item, const ray *r, double tmin, double tmax,
+                                     bvh_ray *br, int *ray_ready)
+{
+    double entry;
+    if (g->bounded[item].test != ENTRY_OBJECT)
+        return 1;
+    if (!*ray_ready) {
+        bvh_ray_init(br, r);
+        *ray_ready = 1;
+    }
+    return bvh_ray_hits_bounds(br, (const double(*)[3])g->bounded_boxes[item].bounds, tmin, tmax, &entry);
+}
+
 /* The eye cell's objects, nearest box first, as search_hierarchy's leaves
  * would test them, until a box is farther than the nearest hit so far: an
  * object that costs more than a box test only when the ray reaches its box
@@ -598,20 +612,20 @@ static void search_cell(const scene_geometry *g, world_search *ws, const uint32_
     int ray_ready = 0;
     uint32_t i;
     for (i = 0; i < count; i++) {
-        const world_entry *e = &g->bounded[items[i]];
         if (g->eye_distances[items[i]] * per_t > *tmax * (1.0 + 1e-9))
             return;
-        if (e->test == ENTRY_OBJECT) {
-            double entry;
-            if (!ray_ready) {
-                bvh_ray_init(&br, ws->r);
-                ray_ready = 1;
-            }
-            if (!bvh_ray_hits_bounds(&br, (const double(*)[3])g->bounded_boxes[items[i]], 0.0, *tmax, &entry))
-                continue;
-        }
-        consider_entry(ws, e, 0.0, tmax);
+        if (cell_entry_reached(g, items[i], ws->r, 0.0, *tmax, &br, &ray_ready))
+            consider_entry(ws, &g->bounded[items[i]], 0.0, tmax);
     }
+}
+
+/* An empty search along r. */
+static inline void search_start(world_search *ws, const ray *r, geom_ctx *ctx)
+{
+    ws->r = r;
+    ws->ctx = ctx;
+    ws->best_rank = 0;
+    ws->found = 0;
 }
 
 int scene_intersect_from_eye(const scene *s, const ray *r, hit *out, geom_ctx *ctx)
@@ -625,10 +639,7 @@ int scene_intersect_from_eye(const scene *s, const ray *r, hit *out, geom_ctx *c
     if (!g || !g->eye_buffer || r->origin.x != g->eye.x || r->origin.y != g->eye.y || r->origin.z != g->eye.z ||
         !(items = light_buffer_items_along(g->eye_buffer, r->direction, &count)))
         return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
-    ws.r = r;
-    ws.ctx = ctx;
-    ws.best_rank = 0;
-    ws.found = 0;
+    search_start(&ws, r, ctx);
     for (i = 0; i < g->unbounded_count; i++)
         consider_entry(&ws, &g->unbounded[i], 0.0, &tmax);
     search_cell(g, &ws, items, count, &tmax);
@@ -642,10 +653,7 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
     const scene_geometry *g = s->geometry;
     world_search ws;
     int i;
-    ws.r = r;
-    ws.ctx = ctx;
-    ws.best_rank = 0;
-    ws.found = 0;
+    search_start(&ws, r, ctx);
     if (!g) {
         search_unprepared(s, &ws, tmin, &tmax);
     } else {
@@ -850,30 +858,38 @@ static void transmit_hierarchy(const scene_geometry *g, transmission_search *ts)
         transmit_any_order(g, ts, &pr, g->root.child);
 }
 
-/* The cell's objects, in the order of the hierarchy's leaves; 1 when black.
- * A plain sphere or plane costs about a box test: it is tested outright;
- * anything else only when the ray meets its box (a hit lies in the box,
- * so this leaves out only objects without one). */
+/* Clear light along r between tmin and tmax, nothing tested yet. */
+static inline void transmission_start(transmission_search *ts, const ray *r, double tmin, double tmax, geom_ctx *ctx)
+{
+    ts->r = r;
+    ts->ctx = ctx;
+    ts->tmin = tmin;
+    ts->tmax = tmax;
+    ts->black = 0;
+    ts->through = rgb_make(1.0, 1.0, 1.0);
+}
+
+/* The unbounded objects' part (tested first, beside the hierarchy or the
+ * cell); 1 when black. */
+static inline int transmit_unbounded(const scene_geometry *g, transmission_search *ts)
+{
+    int i;
+    for (i = 0; i < g->unbounded_count && !ts->black; i++)
+        filter_through_entry(ts, &g->unbounded[i]);
+    return ts->black;
+}
+
+/* The cell's objects (only shadow-casting ones: build_light_buffers), in
+ * the order of the hierarchy's leaves; 1 when black. */
 static int transmit_cell(const scene_geometry *g, transmission_search *ts, const uint32_t *items, uint32_t count)
 {
     bvh_ray br;
     int ray_ready = 0;
     uint32_t i;
-    for (i = 0; i < count; i++) {
-        const world_entry *e = &g->bounded[items[i]];
-        if (e->test == ENTRY_OBJECT && e->shadow != SHADOW_NONE) {
-            double entry;
-            if (!ray_ready) {
-                bvh_ray_init(&br, ts->r);
-                ray_ready = 1;
-            }
-            if (!bvh_ray_hits_bounds(&br, (const double(*)[3])g->bounded_boxes[items[i]], ts->tmin, ts->tmax,
-                                     &entry))
-                continue;
-        }
-        if (filter_through_entry(ts, e))
+    for (i = 0; i < count; i++)
+        if (cell_entry_reached(g, items[i], ts->r, ts->tmin, ts->tmax, &br, &ray_ready) &&
+            filter_through_entry(ts, &g->bounded[items[i]]))
             return 1;
-    }
     return 0;
 }
 
@@ -884,19 +900,11 @@ rgb scene_light_transmission(const scene *s, int light_index, const ray *r, doub
     const uint32_t *items;
     transmission_search ts;
     uint32_t count;
-    int i;
     if (!g || !g->light_buffers || light_index < 0 || light_index >= g->light_count ||
         !(lb = g->light_buffers[light_index]) || !(items = light_buffer_items(lb, r->origin, tmax, &count)))
         return scene_transmission(s, r, 0.0, tmax, ctx);
-    ts.r = r;
-    ts.ctx = ctx;
-    ts.tmin = 0.0;
-    ts.tmax = tmax;
-    ts.black = 0;
-    ts.through = rgb_make(1.0, 1.0, 1.0);
-    for (i = 0; i < g->unbounded_count && !ts.black; i++)
-        filter_through_entry(&ts, &g->unbounded[i]);
-    if (!ts.black)
+    transmission_start(&ts, r, 0.0, tmax, ctx);
+    if (!transmit_unbounded(g, &ts))
         transmit_cell(g, &ts, items, count);
     return ts.through;
 }
@@ -906,20 +914,12 @@ rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, g
     const scene_geometry *g = s->geometry;
     transmission_search ts;
     int i;
-    ts.r = r;
-    ts.ctx = ctx;
-    ts.tmin = tmin;
-    ts.tmax = tmax;
-    ts.black = 0;
-    ts.through = rgb_make(1.0, 1.0, 1.0);
+    transmission_start(&ts, r, tmin, tmax, ctx);
     if (!g) {
         for (i = 0; i < s->object_count && !ts.black; i++)
             filter_through_object(&ts, s->objects[i]);
-    } else {
-        for (i = 0; i < g->unbounded_count && !ts.black; i++)
-            filter_through_entry(&ts, &g->unbounded[i]);
-        if (!ts.black)
-            transmit_hierarchy(g, &ts);
+    } else if (!transmit_unbounded(g, &ts)) {
+        transmit_hierarchy(g, &ts);
     }
     return ts.through;
 }
