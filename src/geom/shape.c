@@ -32,6 +32,7 @@ void geom_ctx_free(geom_ctx *ctx)
         free(ctx->lists[i]);
     }
     free(ctx->lists);
+    free(ctx->shaft_items);
     memset(ctx, 0, sizeof *ctx);
 }
 

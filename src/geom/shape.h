@@ -9,6 +9,7 @@
 #ifndef RAYLAB_GEOM_SHAPE_H
 #define RAYLAB_GEOM_SHAPE_H
 
+#include <stdint.h>
 #include "raylab/bbox.h"
 #include "raylab/error.h"
 #include "raylab/scene.h"
@@ -63,6 +64,8 @@ typedef struct geom_ctx {
     int list_count, list_capacity, lists_in_use;
     unsigned long long tests[SHAPE_KIND_COUNT]; /* intersection tests by kind */
     int out_of_memory;                          /* set when a list could not grow */
+    uint32_t *shaft_items;                      /* scene_shadow_shaft's list */
+    int shaft_capacity;
 } geom_ctx;
 
 void geom_ctx_init(geom_ctx *ctx);

@@ -67,6 +67,7 @@ struct scene_geometry {
      * of a cell that costs more than a box test is tested only when the
      * ray meets its box (as the hierarchy's leaves are). */
     bvh_node *bounded_boxes; /* (only their bounds are used) */
+    double box_scale;        /* their largest coordinate */
     /* The buffer of the camera's location, where every camera ray starts:
      * its cells list what a ray in each direction may meet. */
     light_buffer *eye_buffer;
@@ -274,8 +275,11 @@ static int keep_boxes(scene_geometry *g, const bbox *boxes)
     g->bounded_boxes = rl_malloc_array((size_t)g->bounded_count, sizeof *g->bounded_boxes);
     if (!g->bounded_boxes)
         return -1;
-    for (i = 0; i < g->bounded_count; i++)
+    g->box_scale = 0.0;
+    for (i = 0; i < g->bounded_count; i++) {
         bvh_node_set_box(&g->bounded_boxes[i], boxes[i]);
+        g->box_scale = fp_max(g->box_scale, fp_max(vec3_max_abs(boxes[i].lo), vec3_max_abs(boxes[i].hi)));
+    }
     return 0;
 }
 
@@ -881,7 +885,7 @@ static inline int transmit_unbounded(const scene_geometry *g, transmission_searc
 
 /* The cell's objects (only shadow-casting ones: build_light_buffers), in
  * the order of the hierarchy's leaves; 1 when black. */
-static int transmit_cell(const scene_geometry *g, transmission_search *ts, const uint32_t *items, uint32_t count)
+static inline int transmit_cell(const scene_geometry *g, transmission_search *ts, const uint32_t *items, uint32_t count)
 {
     bvh_ray br;
     int ray_ready = 0;
@@ -906,6 +910,144 @@ rgb scene_light_transmission(const scene *s, int light_index, const ray *r, doub
     transmission_start(&ts, r, 0.0, tmax, ctx);
     if (!transmit_unbounded(g, &ts))
         transmit_cell(g, &ts, items, count);
+    return ts.through;
+}
+
+/* ---- soft shadows: the shaft ----
+ * Every shadow ray of a soft light from one point o ends within the disc's
+ * radius rho of the light's location L (4.10.3), so each point of it lies
+ * within rho of the segment from o to L (o + s (q - o) against o + s (L -
+ * o)). The segment from o to L, tested against the boxes widened by rho
+ * and a margin of 1e-9 of the scale, finds every object any of them can
+ * meet: docs/geometry.md, "Soft shadows: the shaft". */
+
+/* The margins of the light buffers (light_buffer.c): of the scale, and the
+ * reach beyond which a ray is answered by the hierarchy. */
+#define SHAFT_MARGIN_OF_SCALE 1e-9
+#define SHAFT_REACH_OF_SCALE 1e5
+
+/* The slab test of a box given by its near and far planes on each axis
+ * (near[a] for the ray's direction), each widened by w. */
+static inline int shaft_meets_planes(const bvh_pair_ray *pr, double near_x, double far_x, double near_y,
+                                     double far_y, double near_z, double far_z, const double widen[3], double tmax)
+{
+    double near = 0.0, far = tmax, t0, t1;
+    t0 = (near_x + widen[0] - pr->origin_x) * pr->inverse_x;
+    t1 = (far_x - widen[0] - pr->origin_x) * pr->inverse_x;
+    near = t0 > near ? t0 : near;
+    far = t1 < far ? t1 : far;
+    t0 = (near_y + widen[1] - pr->origin_y) * pr->inverse_y;
+    t1 = (far_y - widen[1] - pr->origin_y) * pr->inverse_y;
+    near = t0 > near ? t0 : near;
+    far = t1 < far ? t1 : far;
+    t0 = (near_z + widen[2] - pr->origin_z) * pr->inverse_z;
+    t1 = (far_z - widen[2] - pr->origin_z) * pr->inverse_z;
+    near = t0 > near ? t0 : near;
+    far = t1 < far ? t1 : far;
+    return near <= far * BVH_WIDEN_UP;
+}
+
+static inline int shaft_meets_child(const bvh_pair_ray *pr, const bvh_pair_node *n, int c, const double widen[3],
+                                    double tmax)
+{
+    const double *b = &n->bounds[0][0][0] + c;
+    return shaft_meets_planes(pr, b[pr->near_x], b[pr->far_x], b[pr->near_y], b[pr->far_y], b[pr->near_z],
+                              b[pr->far_z], widen, tmax);
+}
+
+/* Appends the shadow-casting entries of every leaf the segment meets. */
+static void shaft_collect(const scene_geometry *g, const bvh_pair_ray *pr, const double widen[3], double tmax,
+                          uint32_t *items, uint32_t *count)
+{
+    const bvh_pair_ray ray_data = *pr; /* a local copy stays in registers */
+    bvh_child stack[BVH_STACK_SIZE], at = g->root.child;
+    int top = 0;
+    for (;;) {
+        if (at.count > 0) {
+            uint32_t i;
+            for (i = at.first; i < at.first + at.count; i++)
+                if (g->bounded[i].shadow != SHADOW_NONE)
+                    items[(*count)++] = i;
+        } else {
+            const bvh_pair_node *n = &g->pairs[at.first];
+            int hit0 = shaft_meets_child(&ray_data, n, 0, widen, tmax);
+            int hit1 = shaft_meets_child(&ray_data, n, 1, widen, tmax);
+            if (hit0) {
+                if (hit1)
+                    stack[top++] = n->child[1];
+                at = n->child[0];
+                continue;
+            }
+            if (hit1) {
+                at = n->child[1];
+                continue;
+            }
+        }
+        if (top == 0)
+            return;
+        at = stack[--top];
+    }
+}
+
+int scene_shadow_shaft(const scene *s, vec3 origin, vec3 light, double radius, shadow_shaft *out, geom_ctx *ctx)
+{
+    const scene_geometry *g = s->geometry;
+    double scale, distance, w;
+    double widen[3];
+    bvh_ray br;
+    bvh_pair_ray pr;
+    ray r;
+    out->items = NULL;
+    out->count = 0;
+    /* any order of the shadow tests must give the same answer (as for the
+     * light buffers), and the entries' boxes must be kept */
+    if (!g || g->ordered_shadows || !g->bounded_boxes)
+        return 0;
+    scale = fp_max(g->box_scale, vec3_max_abs(light));
+    distance = vec3_length(vec3_sub(light, origin));
+    if (!(scale > 1e-290 && scale < 1e300) || !(radius >= 0.0 && radius < 1e300) ||
+        !(distance > 0.0 && distance <= SHAFT_REACH_OF_SCALE * scale))
+        return 0;
+    if (ctx->shaft_capacity < g->bounded_count) {
+        uint32_t *grown = rl_realloc_array(ctx->shaft_items, (size_t)g->bounded_count, sizeof *grown);
+        if (!grown)
+            return 0;
+        ctx->shaft_items = grown;
+        ctx->shaft_capacity = g->bounded_count;
+    }
+    out->items = ctx->shaft_items;
+    out->reach = SHAFT_REACH_OF_SCALE * scale;
+    /* the radius, its roundings (1e-6 of it) and the margin, each widening
+     * itself rounded up by far more than its own rounding */
+    w = (radius * (1.0 + 1e-6) + SHAFT_MARGIN_OF_SCALE * scale) * (1.0 + 1e-9);
+    r.origin = origin;
+    r.direction = vec3_scale(vec3_sub(light, origin), 1.0 / distance);
+    bvh_ray_init(&br, &r);
+    /* the near plane moves against the direction, the far one with it */
+    widen[0] = br.negative[0] ? w : -w;
+    widen[1] = br.negative[1] ? w : -w;
+    widen[2] = br.negative[2] ? w : -w;
+    bvh_pair_ray_init(&pr, &br);
+    {
+        const double(*b)[3] = (const double(*)[3])g->root.bounds;
+        if (!shaft_meets_planes(&pr, b[br.negative[0]][0], b[1 - br.negative[0]][0], b[br.negative[1]][1],
+                                b[1 - br.negative[1]][1], b[br.negative[2]][2], b[1 - br.negative[2]][2], widen,
+                                distance))
+            return 1;
+    }
+    shaft_collect(g, &pr, widen, distance, ctx->shaft_items, &out->count);
+    return 1;
+}
+
+rgb scene_shaft_transmission(const scene *s, const shadow_shaft *shaft, const ray *r, double tmax, geom_ctx *ctx)
+{
+    const scene_geometry *g = s->geometry;
+    transmission_search ts;
+    if (!(tmax <= shaft->reach))
+        return scene_transmission(s, r, 0.0, tmax, ctx);
+    transmission_start(&ts, r, 0.0, tmax, ctx);
+    if (!transmit_unbounded(g, &ts))
+        transmit_cell(g, &ts, shaft->items, shaft->count);
     return ts.through;
 }
 

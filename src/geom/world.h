@@ -52,6 +52,23 @@ rgb scene_transmission(const scene *s, const ray *r, double tmin, double tmax, g
  * one. */
 rgb scene_light_transmission(const scene *s, int light_index, const ray *r, double tmax, geom_ctx *ctx);
 
+/* The objects the shadow rays of a soft light from one point can meet:
+ * every ray from `origin` to a point within `radius` of `light` (4.10.3).
+ * Returns 1 and fills *out (its items live in ctx until the next call), or
+ * 0 when the shaft cannot answer (two or more objects filter light, no
+ * hierarchy, or out of range): use scene_light_transmission. */
+typedef struct shadow_shaft {
+    const uint32_t *items; /* bounded entries, in the hierarchy's leaf order */
+    uint32_t count;
+    double reach; /* longer rays are passed to the hierarchy */
+} shadow_shaft;
+
+int scene_shadow_shaft(const scene *s, vec3 origin, vec3 light, double radius, shadow_shaft *out, geom_ctx *ctx);
+
+/* scene_transmission(s, r, 0, tmax, ctx), bit for bit, for a ray from the
+ * shaft's origin to a point within its radius of the light. */
+rgb scene_shaft_transmission(const scene *s, const shadow_shaft *shaft, const ray *r, double tmax, geom_ctx *ctx);
+
 /* Statistics of the hierarchy for benchmarks. */
 typedef struct world_stats {
     int bounded_objects, unbounded_objects, nodes;

@@ -27,35 +27,56 @@ static void push_ray(render_ctx *ctx, const pending_ray *pr)
     ctx->stack[ctx->stack_count++] = *pr;
 }
 
-/* 4.9.1, 4.4.9: the light that reaches `to` from `from`: shadow-casting
- * surfaces in between multiply it by their filter; an opaque one stops it.
- * Refraction does not bend shadow rays. */
-/* light_index: the light whose location `to` is, or -1 (a point of a soft
- * light's disc). */
-static rgb shadow_transmission(render_ctx *ctx, vec3 from, vec3 to, int light_index)
+/* The shadow ray from `from` to `to` (4.9.1, 4.4.9: shadow-casting
+ * surfaces in between multiply the light by their filter; an opaque one
+ * stops it; refraction does not bend shadow rays), and its length; 0 when
+ * the two points are the same (the light passes). */
+static inline int shadow_ray(render_ctx *ctx, vec3 from, vec3 to, ray *r, double *distance)
 {
     vec3 delta = vec3_sub(to, from);
-    double distance = vec3_length(delta);
-    ray r;
+    *distance = vec3_length(delta);
     ctx->stats.shadow_rays++;
-    if (distance == 0.0)
+    if (*distance == 0.0)
+        return 0;
+    r->origin = from;
+    r->direction = vec3_scale(delta, 1.0 / *distance);
+    return 1;
+}
+
+/* The light that reaches `from` from light light_index at `to`. */
+static rgb shadow_transmission(render_ctx *ctx, vec3 from, vec3 to, int light_index)
+{
+    ray r;
+    double distance;
+    if (!shadow_ray(ctx, from, to, &r, &distance))
         return rgb_make(1.0, 1.0, 1.0);
-    r.origin = from;
-    r.direction = vec3_scale(delta, 1.0 / distance);
     return scene_light_transmission(ctx->scene, light_index, &r, distance, &ctx->geom);
 }
 
-/* The unshadowed part of a light seen from p: one shadow ray for a point
- * light, the mean of (softness + 1)^2 rays over a soft light's disc. */
-static rgb light_transmission(render_ctx *ctx, const light *l, int light_index, vec3 origin, uint64_t id)
+/* The same to a point `to` of a soft light's disc, through the shaft of
+ * `from` (NULL: the hierarchy). */
+static rgb soft_shadow_transmission(render_ctx *ctx, vec3 from, vec3 to, const shadow_shaft *shaft)
+{
+    ray r;
+    double distance;
+    if (!shadow_ray(ctx, from, to, &r, &distance))
+        return rgb_make(1.0, 1.0, 1.0);
+    if (!shaft)
+        return scene_transmission(ctx->scene, &r, 0.0, distance, &ctx->geom);
+    return scene_shaft_transmission(ctx->scene, shaft, &r, distance, &ctx->geom);
+}
+
+/* The mean of the (softness + 1)^2 shadow rays over a soft light's disc
+ * (4.10.3), from p = origin. */
+static rgb soft_light_transmission(render_ctx *ctx, const light *l, int light_index, vec3 origin, uint64_t id)
 {
     rgb sum = rgb_make(0.0, 0.0, 0.0);
     light_disc disc;
-    int i, j, cells;
-    if (l->softness == 0 || l->size <= 0.0)
-        return shadow_transmission(ctx, origin, l->location, light_index);
-    cells = l->softness + 1;
+    shadow_shaft shaft;
+    int i, j, cells = l->softness + 1, by_shaft;
     light_disc_facing(&disc, l->location, l->size, l->softness, origin);
+    /* every ray ends within the disc's radius of the light */
+    by_shaft = scene_shadow_shaft(ctx->scene, origin, l->location, 0.5 * l->size, &shaft, &ctx->geom);
     for (j = 0; j < cells; j++) {
         for (i = 0; i < cells; i++) {
             /* one hash of (ray, light, cell) gives both coordinates of the jitter */
@@ -63,10 +84,19 @@ static rgb light_transmission(render_ctx *ctx, const light *l, int light_index, 
             uint64_t h = rng_hash2(id, key);
             double u = rng_unit_high(h), v = rng_unit_low(h);
             vec3 target = light_disc_sample(&disc, i, j, l->jitter, u, v);
-            sum = rgb_add(sum, shadow_transmission(ctx, origin, target, -1)); /* (no buffer: world.c) */
+            sum = rgb_add(sum, soft_shadow_transmission(ctx, origin, target, by_shaft ? &shaft : NULL));
         }
     }
     return rgb_scale(sum, 1.0 / ((double)cells * cells));
+}
+
+/* The unshadowed part of a light seen from p: one shadow ray for a point
+ * light, the mean over its disc for a soft one. */
+static inline rgb light_transmission(render_ctx *ctx, const light *l, int light_index, vec3 origin, uint64_t id)
+{
+    if (l->softness == 0 || l->size <= 0.0)
+        return shadow_transmission(ctx, origin, l->location, light_index);
+    return soft_light_transmission(ctx, l, light_index, origin, id);
 }
 
 /* Everything a hit needs for shading. */

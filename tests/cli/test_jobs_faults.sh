@@ -88,7 +88,12 @@ expect_stderr "raylab: error: rows 2 to 47 are lost: every worker process has en
 cmp -s keep.tga keep.orig || fail "all workers crashed: the earlier file changed"
 [ "$(ls -A | grep -c raylab-)" = 0 ] || fail "all workers crashed: a temporary file is left: $(ls -A | grep raylab-)"
 if [ -d /proc/self ]; then
-  left=$(grep -lzx -e '-okeep\.tga' /proc/[0-9]*/cmdline 2>/dev/null)
-  [ -z "$left" ] || fail "all workers crashed: processes still run: $left"
+  # (only this test's own: another run of the suite may be rendering a
+  # keep.tga of its own in its own directory)
+  left=
+  for cmdline in $(grep -lzx -e '-okeep\.tga' /proc/[0-9]*/cmdline 2>/dev/null); do
+    [ "$(readlink "${cmdline%/cmdline}/cwd" 2>/dev/null)" = "$(pwd -P)" ] && left="$left ${cmdline%/cmdline}"
+  done
+  [ -z "$left" ] || fail "all workers crashed: processes still run:$left"
 fi
 finish

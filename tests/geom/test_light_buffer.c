@@ -5,7 +5,8 @@
  * faces and rays aimed at box corners (on cell edges) included; rays too
  * long for the margins and lights out of range get no answer. Through the
  * world: shadow rays to a point light give scene_transmission's bits, and
- * camera rays scene_intersect's hits. */
+ * camera rays scene_intersect's hits; so do the shadow rays of a soft light
+ * through the shaft of their origin (scene_shadow_shaft). */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -16,6 +17,7 @@
 #include "geom/sphere.h"
 #include "geom/box.h"
 #include "geom/world.h"
+#include "shade/lighting.h"
 #include "support.h"
 
 #define BOXES 60
@@ -299,6 +301,144 @@ START_TEST(test_world_shadow_rays_match_the_hierarchy)
 }
 END_TEST
 
+/* A soft light's shadow rays through the shaft of their origin: the bits
+ * of scene_transmission for rays from points among the objects to points
+ * of the disc, as the tracer samples it (jitter 1, the rim included: u, v
+ * of 0 and 1), and to any point of the ball of the disc's radius, at
+ * several scales; lights among the objects and inside one; a shaft that
+ * leaves objects out (it is selective), and none with two filters. */
+START_TEST(test_soft_shadow_rays_match_the_hierarchy)
+{
+    static const double light_places[][3] = {{0, 0, 30}, {3, -2, 1}, {0.2, 0.1, 0.3}, {-40, 25, 9}};
+    static const double scales[] = {1.0, 1e-120, 1e120, 1e-4};
+    static const double sizes[] = {6.0, 1.0, 0.5, 20.0};
+    double k = scales[_i];
+    scene *s = scene_new("soft.rl");
+    texture *opaque = calloc(1, sizeof *opaque), *glass = calloc(1, sizeof *glass);
+    geom_ctx ctx;
+    draw d = {41 + (uint64_t)_i, 0};
+    rl_error err;
+    int i, j, points = (int)test_trials(2000, 100), black = 0, tinted = 0, clear = 0, selective = 0;
+    ck_assert_ptr_nonnull(opaque);
+    ck_assert_ptr_nonnull(glass);
+    ck_assert_int_eq(texture_init_default(opaque), 0);
+    ck_assert_int_eq(texture_init_default(glass), 0);
+    glass->filter = rgb_make(0.9, 0.5, 0.25);
+    for (i = 0; i < 200; i++) {
+        vec3 c = vec3_scale(next_in_cube(&d, 12.0), k);
+        if (i % 2)
+            add_object(s, sphere_new(c, next_range(&d, 0.1, 1.0) * k), opaque, i + 1);
+        else
+            add_object(s, box_new(c, vec3_add(c, vec3_scale(vec3_make(next_range(&d, 0.1, 2), 0.3, next_range(&d, 0.1, 3)), k))),
+                       opaque, i + 1);
+    }
+    add_object(s, sphere_new(vec3_make(0, 0, 0), k), opaque, 201); /* holds the third light */
+    add_object(s, sphere_new(vec3_scale(vec3_make(0, 0, 8), k), 3.0 * k), glass, 202);
+    ck_assert_msg(scene_prepare(s, NULL, &err) == 0, "prepare: %s", err.message);
+    geom_ctx_init(&ctx);
+    for (i = 0; i < points; i++) {
+        int place = i % 4;
+        vec3 light = vec3_scale(vec3_make(light_places[place][0], light_places[place][1], light_places[place][2]), k);
+        double radius = 0.5 * sizes[(i / 4) % 4] * k;
+        vec3 from = vec3_scale(next_in_cube(&d, 16.0), k);
+        light_disc disc;
+        shadow_shaft shaft;
+        if (!scene_shadow_shaft(s, from, light, radius, &shaft, &ctx))
+            ck_abort_msg("point %d: no shaft", i);
+        if (shaft.count < 100)
+            selective++;
+        light_disc_facing(&disc, light, 2.0 * radius, 4, from);
+        for (j = 0; j < 30; j++) {
+            /* j < 12: on the rim (a cell at the edge, jittered to its outer side) */
+            int rim = j < 12, edge = j & 1 ? 4 : 0, across = (int)(next_unit(&d) * 5.0) % 5;
+            double outer = j & 1 ? 1.0 : 0.0, free_u = next_unit(&d), free_v = next_unit(&d);
+            vec3 to;
+            if (j < 25 && j % 4 < 2)
+                to = light_disc_sample(&disc, rim ? edge : j % 5, rim ? across : (j / 5) % 5, 1.0, rim ? outer : free_u,
+                                       free_v);
+            else if (j < 25)
+                to = light_disc_sample(&disc, rim ? across : j % 5, rim ? edge : (j / 5) % 5, 1.0, free_u,
+                                       rim ? outer : free_v);
+            else /* any point of the ball, or of its surface */
+                to = j % 2 ? near_point(&d, light, radius)
+                           : vec3_add(light, vec3_scale(vec3_normalize(next_in_cube(&d, 1.0)), radius));
+            vec3 delta = vec3_sub(to, from);
+            double distance = vec3_length(delta);
+            rgb a, b;
+            ray r;
+            r.origin = from;
+            r.direction = vec3_scale(delta, 1.0 / distance);
+            a = scene_shaft_transmission(s, &shaft, &r, distance, &ctx);
+            b = scene_transmission(s, &r, 0.0, distance, &ctx);
+            if (!(a.r == b.r && a.g == b.g && a.b == b.b))
+                ck_abort_msg("point %d, ray %d: shaft (%.17g %.17g %.17g), hierarchy (%.17g %.17g %.17g)", i, j, a.r,
+                             a.g, a.b, b.r, b.g, b.b);
+            if (rgb_is_black(a))
+                black++;
+            else if (a.r == 1.0 && a.g == 1.0 && a.b == 1.0)
+                clear++;
+            else
+                tinted++;
+        }
+    }
+    ck_assert_msg(black > points && clear > points && tinted > points / 20 && selective > points / 4,
+                  "%d black, %d clear, %d tinted, %d selective shafts: the test is too weak", black, clear, tinted,
+                  selective);
+    /* two objects that filter light: the shadows keep the hierarchy's order */
+    add_object(s, sphere_new(vec3_scale(vec3_make(5, 5, 8), k), k), glass, 203);
+    ck_assert_msg(scene_prepare(s, NULL, &err) == 0, "prepare: %s", err.message);
+    {
+        shadow_shaft shaft;
+        ck_assert_int_eq(scene_shadow_shaft(s, vec3_make(0, 0, 20 * k), vec3_make(0, 0, 30 * k), k, &shaft, &ctx), 0);
+    }
+    geom_ctx_free(&ctx);
+    scene_free(s);
+    texture_free(opaque);
+    texture_free(glass);
+    free(opaque);
+    free(glass);
+}
+END_TEST
+
+/* The shaft's widening is the disc's whole radius: a box just under the
+ * segment from the origin to the light (a millionth of the radius inside
+ * it) blocks the ray to the disc's point nearest to it, at every scale. */
+START_TEST(test_soft_shadow_shaft_reaches_the_rim)
+{
+    static const double scales[] = {1.0, 1e-120, 1e120, 1e-4};
+    double k = scales[_i], radius = 0.5 * k, height = k + radius * (1.0 - 1e-6);
+    scene *s = scene_new("rim.rl");
+    texture *opaque = calloc(1, sizeof *opaque);
+    vec3 light = vec3_make(0, 0, height), from = vec3_make(5 * k, 0, height);
+    vec3 to = vec3_add(light, vec3_make(0, 0, -radius * (1.0 - 1e-12)));
+    vec3 delta = vec3_sub(to, from);
+    double distance = vec3_length(delta);
+    geom_ctx ctx;
+    shadow_shaft shaft;
+    rl_error err;
+    rgb through;
+    ray r;
+    ck_assert_ptr_nonnull(opaque);
+    ck_assert_int_eq(texture_init_default(opaque), 0);
+    add_object(s, box_new(vec3_make(-k, -k, -k), vec3_make(k, k, k)), opaque, 1);
+    add_object(s, sphere_new(vec3_make(0, 30 * k, 0), k), opaque, 2); /* far from the shaft */
+    ck_assert_msg(scene_prepare(s, NULL, &err) == 0, "prepare: %s", err.message);
+    geom_ctx_init(&ctx);
+    ck_assert_int_eq(scene_shadow_shaft(s, from, light, radius, &shaft, &ctx), 1);
+    ck_assert_uint_eq(shaft.count, 1); /* the box, not the far sphere */
+    r.origin = from;
+    r.direction = vec3_scale(delta, 1.0 / distance);
+    through = scene_transmission(s, &r, 0.0, distance, &ctx);
+    ck_assert_msg(rgb_is_black(through), "the ray to the rim misses the box: the test is wrong");
+    through = scene_shaft_transmission(s, &shaft, &r, distance, &ctx);
+    ck_assert_msg(rgb_is_black(through), "scale %g: the shaft left out the box", k);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+    texture_free(opaque);
+    free(opaque);
+}
+END_TEST
+
 static int same_hit(const hit *a, const hit *b)
 {
     return a->t == b->t && a->object == b->object && a->part == b->part && a->u == b->u && a->v == b->v &&
@@ -375,6 +515,8 @@ Suite *suite_light_buffer(void)
     tcase_add_test(tc, test_boxes_around_the_light);
     tcase_add_test(tc, test_world_shadow_rays_match_the_hierarchy);
     tcase_add_loop_test(tc, test_camera_rays_match_the_hierarchy, 0, 4);
+    tcase_add_loop_test(tc, test_soft_shadow_rays_match_the_hierarchy, 0, 4);
+    tcase_add_loop_test(tc, test_soft_shadow_shaft_reaches_the_rim, 0, 4);
     suite_add_tcase(s, tc);
     return s;
 }
