@@ -989,6 +989,47 @@ static void shaft_collect(const scene_geometry *g, const bvh_pair_ray *pr, const
     }
 }
 
+/* Can a ray from o to a point within radius of the light meet the plain
+ * plane e (normal n, offset c)? plane_ray_hit's t is (c - n . o) / (n . d),
+ * its numerator the same bits for every ray from o. No ray can when,
+ * beyond the radius and a margin of 1e-9 of every magnitude involved
+ * (far more than the roundings of n . d, t and tmax):
+ * - the whole ball lies beyond o along the normal on the side away from
+ *   the plane: every ray moves away from it, and n . d has the other sign
+ *   than the numerator, so t < 0; or
+ * - the whole ball lies on o's side of the plane: the rays end before they
+ *   reach it, t > tmax. */
+static int shaft_may_cross_plane(const world_entry *e, vec3 o, vec3 light, double radius, double distance)
+{
+    double numerator = e->scalar - vec3_dot(e->vector, o);
+    double gap = vec3_dot(e->vector, vec3_sub(light, o)); /* the light beyond o, along n */
+    double height = vec3_dot(e->vector, light) - e->scalar; /* the light above the plane */
+    double reach = radius * (1.0 + 1e-9) +
+                   1e-9 * (distance + radius + fabs(e->scalar) + 3.0 * (vec3_max_abs(light) + vec3_max_abs(o)));
+    if (numerator == 0.0)
+        return 0; /* t = 0 is never in (0, tmax) */
+    if (numerator < 0.0) /* o above the plane: rays to it must go down */
+        return !(gap > reach) && !(height > reach);
+    return !(-gap > reach) && !(-height > reach);
+}
+
+/* The unbounded entries the rays may meet, in their order. */
+static uint32_t shaft_unbounded(const scene_geometry *g, vec3 origin, vec3 light, double radius, double distance,
+                                uint32_t *items)
+{
+    uint32_t count = 0;
+    int i;
+    for (i = 0; i < g->unbounded_count; i++) {
+        const world_entry *e = &g->unbounded[i];
+        if (e->shadow == SHADOW_NONE)
+            continue;
+        if (e->test == ENTRY_PLANE && !shaft_may_cross_plane(e, origin, light, radius, distance))
+            continue;
+        items[count++] = (uint32_t)i;
+    }
+    return count;
+}
+
 int scene_shadow_shaft(const scene *s, vec3 origin, vec3 light, double radius, shadow_shaft *out, geom_ctx *ctx)
 {
     const scene_geometry *g = s->geometry;
@@ -997,8 +1038,8 @@ int scene_shadow_shaft(const scene *s, vec3 origin, vec3 light, double radius, s
     bvh_ray br;
     bvh_pair_ray pr;
     ray r;
-    out->items = NULL;
-    out->count = 0;
+    out->items = out->unbounded = NULL;
+    out->count = out->unbounded_count = 0;
     /* any order of the shadow tests must give the same answer (as for the
      * light buffers), and the entries' boxes must be kept */
     if (!g || g->ordered_shadows || !g->bounded_boxes)
@@ -1008,14 +1049,17 @@ int scene_shadow_shaft(const scene *s, vec3 origin, vec3 light, double radius, s
     if (!(scale > 1e-290 && scale < 1e300) || !(radius >= 0.0 && radius < 1e300) ||
         !(distance > 0.0 && distance <= SHAFT_REACH_OF_SCALE * scale))
         return 0;
-    if (ctx->shaft_capacity < g->bounded_count) {
-        uint32_t *grown = rl_realloc_array(ctx->shaft_items, (size_t)g->bounded_count, sizeof *grown);
+    if (ctx->shaft_capacity < g->bounded_count + g->unbounded_count) {
+        int capacity = g->bounded_count + g->unbounded_count;
+        uint32_t *grown = rl_realloc_array(ctx->shaft_items, (size_t)capacity, sizeof *grown);
         if (!grown)
             return 0;
         ctx->shaft_items = grown;
-        ctx->shaft_capacity = g->bounded_count;
+        ctx->shaft_capacity = capacity;
     }
     out->items = ctx->shaft_items;
+    out->unbounded = ctx->shaft_items + g->bounded_count;
+    out->unbounded_count = shaft_unbounded(g, origin, light, radius, distance, ctx->shaft_items + g->bounded_count);
     out->reach = SHAFT_REACH_OF_SCALE * scale;
     /* the radius, its roundings (1e-6 of it) and the margin, each widening
      * itself rounded up by far more than its own rounding */
@@ -1043,11 +1087,14 @@ rgb scene_shaft_transmission(const scene *s, const shadow_shaft *shaft, const ra
 {
     const scene_geometry *g = s->geometry;
     transmission_search ts;
+    uint32_t i;
     if (!(tmax <= shaft->reach))
         return scene_transmission(s, r, 0.0, tmax, ctx);
     transmission_start(&ts, r, 0.0, tmax, ctx);
-    if (!transmit_unbounded(g, &ts))
-        transmit_cell(g, &ts, shaft->items, shaft->count);
+    for (i = 0; i < shaft->unbounded_count; i++)
+        if (filter_through_entry(&ts, &g->unbounded[shaft->unbounded[i]]))
+            return ts.through;
+    transmit_cell(g, &ts, shaft->items, shaft->count);
     return ts.through;
 }
 

@@ -60,6 +60,8 @@ rgb scene_light_transmission(const scene *s, int light_index, const ray *r, doub
 typedef struct shadow_shaft {
     const uint32_t *items; /* bounded entries, in the hierarchy's leaf order */
     uint32_t count;
+    const uint32_t *unbounded; /* the unbounded entries the rays may meet */
+    uint32_t unbounded_count;
     double reach; /* longer rays are passed to the hierarchy */
 } shadow_shaft;
 

@@ -16,6 +16,7 @@
 #include "geom/light_buffer.h"
 #include "geom/sphere.h"
 #include "geom/box.h"
+#include "geom/plane.h"
 #include "geom/world.h"
 #include "shade/lighting.h"
 #include "support.h"
@@ -334,6 +335,11 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
     }
     add_object(s, sphere_new(vec3_make(0, 0, 0), k), opaque, 201); /* holds the third light */
     add_object(s, sphere_new(vec3_scale(vec3_make(0, 0, 8), k), 3.0 * k), glass, 202);
+    /* planes: a floor below everything, a tilted one through the objects,
+     * and one through the second light */
+    add_object(s, plane_new(vec3_make(0, 0, 1), -13 * k), opaque, 204);
+    add_object(s, plane_new(vec3_make(1, 2, 3), 12 * k), opaque, 205);
+    add_object(s, plane_new(vec3_make(0.3, -1, 0.2), 2.3 * k), opaque, 206);
     ck_assert_msg(scene_prepare(s, NULL, &err) == 0, "prepare: %s", err.message);
     geom_ctx_init(&ctx);
     for (i = 0; i < points; i++) {
@@ -400,13 +406,15 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
 }
 END_TEST
 
-/* The shaft's widening is the disc's whole radius: a box just under the
- * segment from the origin to the light (a millionth of the radius inside
- * it) blocks the ray to the disc's point nearest to it, at every scale. */
+/* The shaft's widening is the disc's whole radius: a box, or a plane,
+ * just under the segment from the origin to the light (a millionth of the
+ * radius inside it) blocks the ray to the disc's point nearest to it, at
+ * every scale. */
 START_TEST(test_soft_shadow_shaft_reaches_the_rim)
 {
     static const double scales[] = {1.0, 1e-120, 1e120, 1e-4};
-    double k = scales[_i], radius = 0.5 * k, height = k + radius * (1.0 - 1e-6);
+    int use_plane = _i >= 4;
+    double k = scales[_i % 4], radius = 0.5 * k, height = k + radius * (1.0 - 1e-6);
     scene *s = scene_new("rim.rl");
     texture *opaque = calloc(1, sizeof *opaque);
     vec3 light = vec3_make(0, 0, height), from = vec3_make(5 * k, 0, height);
@@ -420,12 +428,18 @@ START_TEST(test_soft_shadow_shaft_reaches_the_rim)
     ray r;
     ck_assert_ptr_nonnull(opaque);
     ck_assert_int_eq(texture_init_default(opaque), 0);
-    add_object(s, box_new(vec3_make(-k, -k, -k), vec3_make(k, k, k)), opaque, 1);
+    if (use_plane) /* z = k, the box's top face */
+        add_object(s, plane_new(vec3_make(0, 0, 1), k), opaque, 1);
+    else
+        add_object(s, box_new(vec3_make(-k, -k, -k), vec3_make(k, k, k)), opaque, 1);
     add_object(s, sphere_new(vec3_make(0, 30 * k, 0), k), opaque, 2); /* far from the shaft */
+    add_object(s, plane_new(vec3_make(0, 0, 1), -40 * k), opaque, 3); /* far below it */
     ck_assert_msg(scene_prepare(s, NULL, &err) == 0, "prepare: %s", err.message);
     geom_ctx_init(&ctx);
     ck_assert_int_eq(scene_shadow_shaft(s, from, light, radius, &shaft, &ctx), 1);
-    ck_assert_uint_eq(shaft.count, 1); /* the box, not the far sphere */
+    /* the box or the plane, not the far sphere or the far plane */
+    ck_assert_uint_eq(shaft.count, use_plane ? 0 : 1);
+    ck_assert_uint_eq(shaft.unbounded_count, use_plane ? 1 : 0);
     r.origin = from;
     r.direction = vec3_scale(delta, 1.0 / distance);
     through = scene_transmission(s, &r, 0.0, distance, &ctx);
@@ -516,7 +530,7 @@ Suite *suite_light_buffer(void)
     tcase_add_test(tc, test_world_shadow_rays_match_the_hierarchy);
     tcase_add_loop_test(tc, test_camera_rays_match_the_hierarchy, 0, 4);
     tcase_add_loop_test(tc, test_soft_shadow_rays_match_the_hierarchy, 0, 4);
-    tcase_add_loop_test(tc, test_soft_shadow_shaft_reaches_the_rim, 0, 4);
+    tcase_add_loop_test(tc, test_soft_shadow_shaft_reaches_the_rim, 0, 8);
     suite_add_tcase(s, tc);
     return s;
 }
