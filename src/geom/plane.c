@@ -62,7 +62,7 @@ static vec3 plane_normal(const object *o, const hit *h, vec3 point)
     const plane_shape *p = (const plane_shape *)o;
     (void)h;
     (void)point;
-    return normal_to_world(o, p->normal);
+    return o->xf.is_identity ? p->world_normal : normal_to_world(o, p->normal);
 }
 
 static int plane_inside(const object *o, vec3 point)
@@ -100,5 +100,6 @@ object *plane_new(vec3 normal, double offset)
     object_init(&p->base, &plane_ops);
     p->normal = vec3_normalize(normal);
     p->offset = offset;
+    p->world_normal = vec3_normalize(p->normal); /* (the same bits as normal_to_world's) */
     return &p->base;
 }

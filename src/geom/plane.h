@@ -10,6 +10,7 @@ typedef struct plane_shape {
     object base;
     vec3 normal;   /* unit length (normalised by plane_new) */
     double offset;
+    vec3 world_normal; /* normal_to_world of an untransformed plane: normal, normalised again */
 } plane_shape;
 
 extern const shape_ops plane_ops;

@@ -260,6 +260,19 @@ vec3 hit_point(const hit *h, const ray *r)
     return ray_at(r, h->t);
 }
 
+void hit_surface(const hit *h, const ray *r, vec3 *point, vec3 *normal)
+{
+    const object *o = h->object;
+    if (!o->ops->surface) {
+        *point = hit_point(h, r);
+        *normal = hit_normal(h, *point);
+        return;
+    }
+    o->ops->surface(o, h, r, point, normal);
+    if (h->flipped)
+        *normal = vec3_neg(*normal);
+}
+
 /* Largest absolute entry of the linear part of an affine map: how much it
  * magnifies a local error. */
 static double linear_magnitude(const affine *a)

@@ -109,6 +109,10 @@ struct shape_ops {
      * (shadow rays past an opaque shape: a mesh stops at the first
      * triangle). Returns 1 exactly when intersect would. NULL: intersect. */
     int (*any_hit)(const object *o, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx);
+    /* Optional: surface_point and the outward normal at once, where one
+     * computation serves both (the sphere's radial direction). NULL: the
+     * two. */
+    void (*surface)(const object *o, const hit *h, const ray *r, vec3 *point, vec3 *normal);
 };
 
 /* Base defaults: identity transform, no texture, shadows on, not inverted. */
@@ -165,6 +169,8 @@ bbox object_bounds(const object *o);
 vec3 hit_normal(const hit *h, vec3 point);
 /* The refined world point of a hit (ops->surface_point or ray_at). */
 vec3 hit_point(const hit *h, const ray *r);
+/* hit_point and hit_normal at that point, by ops->surface where there is one. */
+void hit_surface(const hit *h, const ray *r, vec3 *point, vec3 *normal);
 
 /* A bound on the absolute error of a computed hit point: a small multiple
  * of the machine epsilon times the magnitudes that went into it (the point,

@@ -42,14 +42,20 @@ static int sphere_crossings(const object *o, const ray *r, crossing_list *out, g
 /* docs/geometry.md, "Hit point error and ray offsets":
  * The point moved onto the sphere along its radius, so that its
  * error no longer grows with the distance the ray travelled. */
-static vec3 sphere_surface_point(const object *o, const hit *h, const ray *r)
+static vec3 sphere_surface_along(const object *o, const hit *h, const ray *r, vec3 *radial)
 {
     const sphere_shape *s = (const sphere_shape *)o;
     ray local = ray_to_local(o, r);
-    vec3 radial = vec3_normalize(vec3_sub(ray_at(&local, h->t), s->centre));
-    if (radial.x == 0.0 && radial.y == 0.0 && radial.z == 0.0)
+    *radial = vec3_normalize(vec3_sub(ray_at(&local, h->t), s->centre));
+    if (radial->x == 0.0 && radial->y == 0.0 && radial->z == 0.0)
         return ray_at(r, h->t);
-    return point_to_world(o, vec3_add_scaled(s->centre, radial, s->radius));
+    return point_to_world(o, vec3_add_scaled(s->centre, *radial, s->radius));
+}
+
+static vec3 sphere_surface_point(const object *o, const hit *h, const ray *r)
+{
+    vec3 radial;
+    return sphere_surface_along(o, h, r, &radial);
 }
 
 static vec3 sphere_normal(const object *o, const hit *h, vec3 point)
@@ -57,6 +63,19 @@ static vec3 sphere_normal(const object *o, const hit *h, vec3 point)
     const sphere_shape *s = (const sphere_shape *)o;
     (void)h;
     return normal_to_world(o, vec3_sub(point_to_local(o, point), s->centre));
+}
+
+/* The point and, for an untransformed sphere, the unit radial direction
+ * that put it there as the normal (not normalised again from the point:
+ * the same direction, within an ulp or so). */
+static void sphere_surface(const object *o, const hit *h, const ray *r, vec3 *point, vec3 *normal)
+{
+    vec3 radial;
+    *point = sphere_surface_along(o, h, r, &radial);
+    if (o->xf.is_identity && !(radial.x == 0.0 && radial.y == 0.0 && radial.z == 0.0))
+        *normal = radial;
+    else
+        *normal = sphere_normal(o, h, *point);
 }
 
 static int sphere_inside(const object *o, vec3 point)
@@ -93,6 +112,7 @@ const shape_ops sphere_ops = {
     .crossings = sphere_crossings,
     .surface_point = sphere_surface_point,
     .normal = sphere_normal,
+    .surface = sphere_surface,
     .inside = sphere_inside,
     .bounds = sphere_bounds,
     .destroy = sphere_destroy,

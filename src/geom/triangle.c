@@ -126,7 +126,8 @@ const shape_ops triangle_ops = {
     triangle_bounds,
     NULL, /* no children */
     triangle_prepare, triangle_destroy,
-    NULL /* any hit: the intersection itself */};
+    NULL, /* any hit: the intersection itself */
+    NULL /* the surface point and the normal apart */};
 
 object *triangle_new(vec3 a, vec3 b, vec3 c)
 {

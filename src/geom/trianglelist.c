@@ -762,7 +762,8 @@ const shape_ops trianglelist_ops = {
     NULL, /* no inside */
     trianglelist_bounds,
     NULL, /* no children */
-    trianglelist_prepare, trianglelist_destroy, trianglelist_any_hit};
+    trianglelist_prepare, trianglelist_destroy, trianglelist_any_hit,
+    NULL /* the surface point and the normal apart */};
 
 /* ---- building ------------------------------------------------------------ */
 

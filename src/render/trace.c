@@ -112,8 +112,7 @@ typedef struct shading_point {
 static void shading_point_init(const pending_ray *pr, const hit *h, shading_point *sp)
 {
     vec3 outward;
-    sp->point = hit_point(h, &pr->r);
-    outward = hit_normal(h, sp->point);
+    hit_surface(h, &pr->r, &sp->point, &outward);
     /* Which side the ray meets decides entering or leaving; invert has
      * already flipped the outward normal (4.3.2). */
     sp->entering = vec3_dot(outward, pr->r.direction) < 0.0;

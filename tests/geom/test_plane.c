@@ -3,6 +3,7 @@
 #include "geom/plane.h"
 
 #include <float.h>
+#include <string.h>
 
 #include "quadrics_support.h"
 
@@ -33,6 +34,31 @@ static const plane_case plane_cases[] = {
      * comes from. */
     {"transformed", {0, 0, 1}, 0, 1, {0, 10, 0}, {0, -1, 0}, 1, 7, {0, -1, 0}, 1, 0},
 };
+
+/* An untransformed plane's normal is cached at plane_new as the very bits
+ * normal_to_world gives (the unit normal normalised again); a transformed
+ * one is taken through the transform. */
+START_TEST(test_plane_normal_cached_bits)
+{
+    static const double normals[][3] = {{1, 2, 3}, {-0.1, 7, 1e-9}, {3, 0, 0}, {1e-200, -3e-200, 2e-200}};
+    int i;
+    for (i = 0; i < 4; i++) {
+        object *o = plane_new(v3(normals[i][0], normals[i][1], normals[i][2]), 0.5);
+        const plane_shape *p = (const plane_shape *)o;
+        vec3 want = vec3_normalize(p->normal), got;
+        hit h;
+        memset(&h, 0, sizeof h);
+        h.object = o;
+        got = hit_normal(&h, v3(0, 0, 0));
+        ck_assert_msg(got.x == want.x && got.y == want.y && got.z == want.z, "normal %d: not normal_to_world's bits", i);
+        transformed(o, xform_scale_rotate_move(v3(1, 1, 1), v3(90, 0, 0), v3(0, 3, 0)));
+        want = vec3_normalize(affine_normal(&o->xf.to_local, p->normal));
+        got = hit_normal(&h, v3(0, 0, 0));
+        ck_assert_msg(got.x == want.x && got.y == want.y && got.z == want.z, "normal %d: not transformed", i);
+        o->ops->destroy(o);
+    }
+}
+END_TEST
 
 START_TEST(test_plane_rays)
 {
@@ -165,6 +191,7 @@ Suite *suite_plane(void)
     Suite *s = suite_create("plane");
     TCase *tc = tcase_create("plane");
     tcase_add_loop_test(tc, test_plane_rays, 0, (int)(sizeof plane_cases / sizeof plane_cases[0]));
+    tcase_add_test(tc, test_plane_normal_cached_bits);
     tcase_add_test(tc, test_plane_surface_point_exact);
     tcase_add_test(tc, test_plane_surface_point_tilted);
     tcase_add_test(tc, test_plane_inside);

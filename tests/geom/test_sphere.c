@@ -2,6 +2,7 @@
  * re-projected hit point and a small sphere far away. */
 #include "geom/sphere.h"
 
+#include <float.h>
 #include <string.h>
 
 #include "quadrics_support.h"
@@ -135,6 +136,50 @@ START_TEST(test_sphere_surface_point_on_surface)
 }
 END_TEST
 
+/* hit_surface: the point of hit_point, bit for bit, and as the normal the
+ * unit radial direction that placed it, within a few ulps of hit_normal's
+ * (renormalised from the point); a flipped hit turns it around; a
+ * transformed sphere keeps hit_normal's exactly. */
+START_TEST(test_sphere_surface_normal_is_the_radial_direction)
+{
+    object *plain = sphere_new(v3(3, -2, 1), 0.75), *moved = sphere_new(v3(0, 0, 0), 1);
+    geom_ctx ctx;
+    int i, hits = 0;
+    transformed(moved, xform_scale_rotate_move(v3(2, 1, 1), v3(0, 0, 90), v3(0, 0, 5)));
+    geom_ctx_init(&ctx);
+    for (i = 0; i < 2000; i++) {
+        object *o = i % 4 == 3 ? moved : plain;
+        vec3 centre = o == moved ? v3(0, 0, 5) : v3(3, -2, 1);
+        vec3 target = vec3_add_scaled(centre, hash_direction(i, 2), 0.7);
+        vec3 origin = vec3_add_scaled(target, hash_direction(i, 4), pow(10.0, hash_range(i, 1, 0, 4)));
+        vec3 p, n, q, m;
+        hit h;
+        ray r;
+        if (!first_hit(o, origin, vec3_sub(target, origin), &h, &ctx))
+            continue;
+        r = ray_make(origin, vec3_sub(target, origin));
+        hit_surface(&h, &r, &p, &n);
+        q = hit_point(&h, &r);
+        m = hit_normal(&h, q);
+        require(p.x == q.x && p.y == q.y && p.z == q.z, "ray %d: the point differs from hit_point", i);
+        if (o == moved)
+            require(n.x == m.x && n.y == m.y && n.z == m.z, "ray %d: a transformed sphere's normal changed", i);
+        else
+            require(vec3_length(vec3_sub(n, m)) <= 8.0 * DBL_EPSILON && fabs(vec3_length(n) - 1.0) <= 4.0 * DBL_EPSILON &&
+                        vec3_length(vec3_sub(vec3_add_scaled(centre, n, 0.75), p)) <= 1e-15 * 8,
+                    "ray %d: normal (%.17g %.17g %.17g) against (%.17g %.17g %.17g)", i, n.x, n.y, n.z, m.x, m.y, m.z);
+        h.flipped = 1;
+        hit_surface(&h, &r, &p, &m);
+        require(m.x == -n.x && m.y == -n.y && m.z == -n.z, "ray %d: a flipped hit keeps its normal", i);
+        hits++;
+    }
+    ck_assert_int_gt(hits, 1900);
+    plain->ops->destroy(plain);
+    moved->ops->destroy(moved);
+    geom_ctx_free(&ctx);
+}
+END_TEST
+
 /* docs/geometry.md, "Hit point error and ray offsets":
  * Radius 1e-4 at distance 1e6 keeps its shape: rays just inside
  * the silhouette hit, rays just outside miss, and the chord has the
@@ -240,6 +285,7 @@ Suite *suite_sphere(void)
     tcase_add_loop_test(tc, test_sphere_inside, 0, (int)(sizeof sphere_inside_cases / sizeof sphere_inside_cases[0]));
     tcase_add_test(tc, test_sphere_bounds);
     tcase_add_test(tc, test_sphere_surface_point_on_surface);
+    tcase_add_test(tc, test_sphere_surface_normal_is_the_radial_direction);
     tcase_add_test(tc, test_sphere_small_and_far);
     tcase_add_test(tc, test_sphere_inverted_crossings);
     tcase_add_test(tc, test_sphere_bounding_volume);

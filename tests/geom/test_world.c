@@ -550,7 +550,7 @@ static bbox failing_bounds(const object *o)
 }
 
 static const shape_ops failing_ops = {SHAPE_SPHERE, "failing", 0,    NULL, NULL, NULL, NULL, NULL, failing_bounds,
-                                      NULL,         failing_prepare, NULL, NULL};
+                                      NULL,         failing_prepare, NULL, NULL, NULL};
 
 START_TEST(test_prepare_errors_come_back)
 {
