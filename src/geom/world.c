@@ -1030,6 +1030,14 @@ static uint32_t shaft_unbounded(const scene_geometry *g, vec3 origin, vec3 light
     return count;
 }
 
+/* Clear: no entry, and no ray to the disc longer than the reach (the
+ * longest is the distance and the radius, give or take their roundings). */
+static void shaft_check_clear(shadow_shaft *shaft, double distance, double radius)
+{
+    shaft->clear = shaft->count == 0 && shaft->unbounded_count == 0 &&
+                   (distance + radius * (1.0 + 1e-6)) * (1.0 + 1e-9) <= shaft->reach;
+}
+
 int scene_shadow_shaft(const scene *s, vec3 origin, vec3 light, double radius, shadow_shaft *out, geom_ctx *ctx)
 {
     const scene_geometry *g = s->geometry;
@@ -1040,6 +1048,7 @@ int scene_shadow_shaft(const scene *s, vec3 origin, vec3 light, double radius, s
     ray r;
     out->items = out->unbounded = NULL;
     out->count = out->unbounded_count = 0;
+    out->clear = 0;
     /* any order of the shadow tests must give the same answer (as for the
      * light buffers), and the entries' boxes must be kept */
     if (!g || g->ordered_shadows || !g->bounded_boxes)
@@ -1076,10 +1085,13 @@ int scene_shadow_shaft(const scene *s, vec3 origin, vec3 light, double radius, s
         const double(*b)[3] = (const double(*)[3])g->root.bounds;
         if (!shaft_meets_planes(&pr, b[br.negative[0]][0], b[1 - br.negative[0]][0], b[br.negative[1]][1],
                                 b[1 - br.negative[1]][1], b[br.negative[2]][2], b[1 - br.negative[2]][2], widen,
-                                distance))
+                                distance)) {
+            shaft_check_clear(out, distance, radius);
             return 1;
+        }
     }
     shaft_collect(g, &pr, widen, distance, ctx->shaft_items, &out->count);
+    shaft_check_clear(out, distance, radius);
     return 1;
 }
 

@@ -63,6 +63,9 @@ typedef struct shadow_shaft {
     const uint32_t *unbounded; /* the unbounded entries the rays may meet */
     uint32_t unbounded_count;
     double reach; /* longer rays are passed to the hierarchy */
+    /* Nothing in it, and every ray to the disc within reach: each ray's
+     * transmission is 1 1 1 exactly, without being cast. */
+    int clear;
 } shadow_shaft;
 
 int scene_shadow_shaft(const scene *s, vec3 origin, vec3 light, double radius, shadow_shaft *out, geom_ctx *ctx);

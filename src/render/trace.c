@@ -77,6 +77,12 @@ static rgb soft_light_transmission(render_ctx *ctx, const light *l, int light_in
     light_disc_facing(&disc, l->location, l->size, l->softness, origin);
     /* every ray ends within the disc's radius of the light */
     by_shaft = scene_shadow_shaft(ctx->scene, origin, l->location, 0.5 * l->size, &shaft, &ctx->geom);
+    if (by_shaft && shaft.clear) {
+        /* every ray would give 1 1 1: the sum below is exactly cells^2 */
+        double rays = (double)cells * cells;
+        ctx->stats.shadow_rays += (unsigned long long)cells * (unsigned long long)cells;
+        return rgb_scale(rgb_make(rays, rays, rays), 1.0 / ((double)cells * cells));
+    }
     for (j = 0; j < cells; j++) {
         for (i = 0; i < cells; i++) {
             /* one hash of (ray, light, cell) gives both coordinates of the jitter */

@@ -320,6 +320,7 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
     draw d = {41 + (uint64_t)_i, 0};
     rl_error err;
     int i, j, points = (int)test_trials(2000, 100), black = 0, tinted = 0, clear = 0, selective = 0;
+    int clear_shafts = 0;
     ck_assert_ptr_nonnull(opaque);
     ck_assert_ptr_nonnull(glass);
     ck_assert_int_eq(texture_init_default(opaque), 0);
@@ -353,6 +354,8 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
             ck_abort_msg("point %d: no shaft", i);
         if (shaft.count < 100)
             selective++;
+        if (shaft.clear)
+            clear_shafts++;
         light_disc_facing(&disc, light, 2.0 * radius, 4, from);
         for (j = 0; j < 30; j++) {
             /* j < 12: on the rim (a cell at the edge, jittered to its outer side) */
@@ -379,6 +382,9 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
             if (!(a.r == b.r && a.g == b.g && a.b == b.b))
                 ck_abort_msg("point %d, ray %d: shaft (%.17g %.17g %.17g), hierarchy (%.17g %.17g %.17g)", i, j, a.r,
                              a.g, a.b, b.r, b.g, b.b);
+            if (shaft.clear && !(b.r == 1.0 && b.g == 1.0 && b.b == 1.0))
+                ck_abort_msg("point %d, ray %d: a clear shaft, but the hierarchy finds (%.17g %.17g %.17g)", i, j, b.r,
+                             b.g, b.b);
             if (rgb_is_black(a))
                 black++;
             else if (a.r == 1.0 && a.g == 1.0 && a.b == 1.0)
@@ -387,9 +393,10 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
                 tinted++;
         }
     }
-    ck_assert_msg(black > points && clear > points && tinted > points / 20 && selective > points / 4,
-                  "%d black, %d clear, %d tinted, %d selective shafts: the test is too weak", black, clear, tinted,
-                  selective);
+    ck_assert_msg(black > points && clear > points && tinted > points / 20 && selective > points / 4 &&
+                      clear_shafts > points / 100,
+                  "%d black, %d clear, %d tinted, %d selective and %d clear shafts: the test is too weak", black, clear,
+                  tinted, selective, clear_shafts);
     /* two objects that filter light: the shadows keep the hierarchy's order */
     add_object(s, sphere_new(vec3_scale(vec3_make(5, 5, 8), k), k), glass, 203);
     ck_assert_msg(scene_prepare(s, NULL, &err) == 0, "prepare: %s", err.message);
