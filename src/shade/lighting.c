@@ -11,6 +11,26 @@ double lambert_term(vec3 normal, vec3 to_light)
     return c > 0.0 ? c : 0.0;
 }
 
+/* c^n for the highlight, 0 < c <= 1: for a whole n up to 4096 (every
+ * phongsize the documentation shows) by repeated squaring, a dozen
+ * multiplications instead of pow's hundred-odd instructions, with a
+ * relative error under n ulps (each squaring doubles the error before it:
+ * (n - 1) u to first order; docs/shading.md, "The highlight's power");
+ * otherwise pow. */
+double highlight_power(double c, double n)
+{
+    double result = 1.0, base = c;
+    unsigned whole;
+    if (!(n >= 0.0 && n <= 4096.0) || n != floor(n))
+        return pow(c, n);
+    for (whole = (unsigned)n; whole != 0; whole >>= 1) {
+        if (whole & 1u)
+            result *= base;
+        base *= base;
+    }
+    return result;
+}
+
 double phong_term(vec3 normal, vec3 to_light, vec3 to_eye, double phongsize)
 {
     /* R = 2 (N.L) N - L, the light's mirror direction (4.4.7). */
@@ -19,7 +39,7 @@ double phong_term(vec3 normal, vec3 to_light, vec3 to_eye, double phongsize)
     double c = vec3_dot(r, to_eye);
     if (nl <= 0.0 || c <= 0.0)
         return 0.0;
-    return pow(c > 1.0 ? 1.0 : c, phongsize);
+    return highlight_power(c > 1.0 ? 1.0 : c, phongsize);
 }
 
 rgb filtered_local(const texture *t, rgb local)

@@ -13,6 +13,9 @@ double lambert_term(vec3 normal, vec3 to_light);
 
 /* 4.4.7-4.4.8: max(0, R.V)^phongsize with R the mirror of L about N and V
  * towards the eye. */
+/* c^n, 0 < c <= 1, as the highlight raises it: repeated squaring for a
+ * whole n up to 4096, pow otherwise. */
+double highlight_power(double c, double n);
 double phong_term(vec3 normal, vec3 to_light, vec3 to_eye, double phongsize);
 
 /* The light a surface sends back from one light: the diffuse part in the

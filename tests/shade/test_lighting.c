@@ -1,4 +1,5 @@
 /* Each term of the shading model at known angles (docs/shading.md). */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -36,6 +37,32 @@ START_TEST(highlight_peak_and_width)
     }
     /* no highlight from a light behind the surface */
     ck_assert(phong_term(n, unit(1, 0, -1), mirror, 10.0) == 0.0);
+}
+END_TEST
+
+/* The highlight's power: for whole exponents up to 4096 within n + 1
+ * ulps of pow (which is within one of c^n), exactly 1 at c = 1 and at
+ * n = 0, monotone in n; other exponents are pow's own bits. */
+START_TEST(highlight_power_against_pow)
+{
+    static const double exponents[] = {0, 1, 2, 3, 7, 10, 40, 80, 100, 255, 1000, 4095, 4096};
+    int i, k;
+    for (k = 0; k < (int)(sizeof exponents / sizeof exponents[0]); k++) {
+        double n = exponents[k], rounds = n + 1.0;
+        ck_assert(highlight_power(1.0, n) == 1.0);
+        for (i = 0; i < 2000; i++) {
+            double c = 1.0 - pow(10.0, -6.0 * (i + 0.5) / 2000.0) * (i % 3 ? 1.0 : 0.9);
+            double want = pow(c, n), got = highlight_power(c, n);
+            if (!(fabs(got - want) <= rounds * DBL_EPSILON * want || (want < 1e-290 && fabs(got - want) < 1e-290)))
+                ck_abort_msg("%.17g^%g: %.17g, pow %.17g", c, n, got, want);
+        }
+    }
+    ck_assert(highlight_power(0.5, 0.0) == 1.0);
+    ck_assert(highlight_power(0.5, 10.0) == 1.0 / 1024.0); /* exact: powers of two */
+    ck_assert(highlight_power(0.7, 40.0) < highlight_power(0.7, 39.0));
+    ck_assert(highlight_power(0.7, 2.5) == pow(0.7, 2.5));
+    ck_assert(highlight_power(0.7, 4097.0) == pow(0.7, 4097.0));
+    ck_assert(highlight_power(0.999, 1e6) == pow(0.999, 1e6));
 }
 END_TEST
 
@@ -208,6 +235,7 @@ Suite *suite_lighting(void)
     TCase *tc = tcase_create("terms");
     tcase_add_test(tc, lambert_at_known_angles);
     tcase_add_test(tc, highlight_peak_and_width);
+    tcase_add_test(tc, highlight_power_against_pow);
     tcase_add_test(tc, contribution_colours);
     tcase_add_test(tc, mirror_direction);
     tcase_add_test(tc, snell_at_known_angles);
