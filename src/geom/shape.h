@@ -39,6 +39,7 @@ typedef struct hit {
     double t;
     const object *object; /* the primitive whose surface was hit (never a CSG node) */
     int part;             /* primitive-specific: box face, cylinder side or cap, triangle index */
+    int rank;             /* scene_intersect's: the top-level object's place in the file; else -1 */
     double u, v;          /* primitive-specific surface coordinates (triangle barycentrics) */
     int flipped;          /* the normal is reversed: invert or minus along the path (4.3.2) */
 } hit;
@@ -238,6 +239,7 @@ static inline hit hit_make(const object *o, double t, int part)
     h.t = t;
     h.object = o;
     h.part = part;
+    h.rank = -1;
     h.u = h.v = 0.0;
     h.flipped = 0;
     return h;

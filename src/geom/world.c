@@ -43,6 +43,7 @@ typedef struct world_entry {
     int rank;
     unsigned char shadow; /* a shadow_kind */
     unsigned char test;   /* an entry_test */
+    unsigned char alone;  /* a plain sphere no other bounded box comes near: scene_intersect_near */
     vec3 vector;
     double scalar;
 } world_entry;
@@ -73,6 +74,11 @@ struct scene_geometry {
     light_buffer *eye_buffer;
     vec3 eye;
     double *eye_distances; /* each bounded entry's box from the eye, rounded down */
+    /* The bounded entry of each rank (the objects' places in the file), or
+     * -1; with the margin of the alone spheres' balls. */
+    int *bounded_of_rank;
+    int rank_count;
+    double alone_margin;
     world_stats stats;
 };
 
@@ -126,6 +132,7 @@ void scene_geometry_free(scene_geometry *g)
     free(g->bounded_boxes);
     light_buffer_free(g->eye_buffer);
     free(g->eye_distances);
+    free(g->bounded_of_rank);
     free(g);
 }
 
@@ -382,6 +389,67 @@ static int build_eye_buffer(const scene *s, scene_geometry *g, const bbox *boxes
     return status;
 }
 
+/* The squared distance from a point to a box (0 inside it). */
+static double box_distance_squared(bbox b, vec3 p)
+{
+    double x = fp_max(fp_max(b.lo.x - p.x, p.x - b.hi.x), 0.0);
+    double y = fp_max(fp_max(b.lo.y - p.y, p.y - b.hi.y), 0.0);
+    double z = fp_max(fp_max(b.lo.z - p.z, p.z - b.hi.z), 0.0);
+    return x * x + y * y + z * z;
+}
+
+/* Does bounded entry j come within `reach` of point c? A plain sphere by
+ * its ball, anything else by its box (a hit lies in either, to a few ulps
+ * of the largest coordinate). */
+static int comes_near(const scene_geometry *g, const bbox *boxes, int j, vec3 c, double reach)
+{
+    const world_entry *other = &g->bounded[j];
+    if (other->test == ENTRY_SPHERE) {
+        vec3 d = vec3_sub(other->vector, c);
+        double apart = reach + other->scalar;
+        return !(vec3_dot(d, d) > apart * apart);
+    }
+    return !(box_distance_squared(boxes[j], c) > reach * reach);
+}
+
+/* Each rank's bounded entry, and the plain spheres that let light through
+ * (so that rays start inside them) whose ball, widened by twice the margin
+ * of 1e-9 of the largest coordinate (far beyond the few ulps by which a
+ * computed hit may stray from its surface or box), no other bounded object
+ * comes near (scene_intersect_near). A sphere is checked against every
+ * other, up to a budget of 2^22 checks in all; past it spheres are not
+ * marked. */
+static int mark_alone_spheres(const scene *s, scene_geometry *g, const bbox *boxes)
+{
+    long budget = 1L << 22;
+    double scale = 0.0;
+    int i, j;
+    g->bounded_of_rank = rl_malloc_array((size_t)(s->object_count > 0 ? s->object_count : 1), sizeof *g->bounded_of_rank);
+    if (!g->bounded_of_rank)
+        return -1;
+    g->rank_count = s->object_count;
+    for (i = 0; i < s->object_count; i++)
+        g->bounded_of_rank[i] = -1;
+    for (i = 0; i < g->bounded_count; i++) {
+        g->bounded_of_rank[g->bounded[i].rank] = i;
+        scale = fp_max(scale, fp_max(vec3_max_abs(boxes[i].lo), vec3_max_abs(boxes[i].hi)));
+    }
+    g->alone_margin = 1e-9 * scale;
+    for (i = 0; i < g->bounded_count && budget >= g->bounded_count; i++) {
+        world_entry *e = &g->bounded[i];
+        double reach = e->scalar + 2.0 * g->alone_margin;
+        if (e->test != ENTRY_SPHERE || !e->object->texture || rgb_is_black(e->object->texture->filter))
+            continue;
+        budget -= g->bounded_count;
+        e->alone = 1;
+        for (j = 0; j < g->bounded_count && e->alone; j++)
+            if (j != i && comes_near(g, boxes, j, e->vector, reach))
+                e->alone = 0;
+        g->stats.alone_spheres += e->alone;
+    }
+    return 0;
+}
+
 /* The buffers of the camera's location (every camera ray starts there:
  * 4.11.1) and of the point lights. */
 static int build_buffers(const scene *s, scene_geometry *g, const bbox *boxes)
@@ -423,6 +491,8 @@ static int build_world(scene *s, scene_geometry *g, const world_options *options
         count_filters(g);
         if (status == 0 && options->use_hierarchy)
             status = build_buffers(s, g, boxes);
+        if (status == 0 && options->use_hierarchy)
+            status = mark_alone_spheres(s, g, boxes);
         if (status != 0)
             rl_error_set(err, srcloc_file(s->file), "out of memory building the hierarchy of %d objects",
                          g->bounded_count);
@@ -503,18 +573,22 @@ static inline int entry_intersect(const world_entry *e, const ray *r, double tmi
  * so far. A hit at exactly that distance is looked for too (the interval
  * is widened by one ulp), so that the earlier object in the file wins a
  * tie whatever order the hierarchy visits them in. */
+static inline void consider_hit(world_search *ws, const world_entry *e, const hit *h, double *tmax)
+{
+    if (ws->found && (h->t > *tmax || (h->t == *tmax && e->rank > ws->best_rank)))
+        return;
+    ws->best = *h;
+    ws->best_rank = e->rank;
+    ws->found = 1;
+    *tmax = h->t;
+}
+
 static inline void consider_entry(world_search *ws, const world_entry *e, double tmin, double *tmax)
 {
     double limit = ws->found ? fp_next_up(*tmax) : *tmax;
     hit h;
-    if (!entry_intersect(e, ws->r, tmin, limit, &h, ws->ctx))
-        return;
-    if (ws->found && (h.t > *tmax || (h.t == *tmax && e->rank > ws->best_rank)))
-        return;
-    ws->best = h;
-    ws->best_rank = e->rank;
-    ws->found = 1;
-    *tmax = h.t;
+    if (entry_intersect(e, ws->r, tmin, limit, &h, ws->ctx))
+        consider_hit(ws, e, &h, tmax);
 }
 
 /* Before scene_prepare: every top-level object, in file order. */
@@ -623,6 +697,16 @@ static void search_cell(const scene_geometry *g, world_search *ws, const uint32_
     }
 }
 
+/* The search's answer, with the rank of the object found. */
+static inline int search_result(const world_search *ws, hit *out)
+{
+    if (!ws->found)
+        return 0;
+    *out = ws->best;
+    out->rank = ws->best_rank;
+    return 1;
+}
+
 /* An empty search along r. */
 static inline void search_start(world_search *ws, const ray *r, geom_ctx *ctx)
 {
@@ -647,9 +731,7 @@ int scene_intersect_from_eye(const scene *s, const ray *r, hit *out, geom_ctx *c
     for (i = 0; i < g->unbounded_count; i++)
         consider_entry(&ws, &g->unbounded[i], 0.0, &tmax);
     search_cell(g, &ws, items, count, &tmax);
-    if (ws.found)
-        *out = ws.best;
-    return ws.found;
+    return search_result(&ws, out);
 }
 
 int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit *out, geom_ctx *ctx)
@@ -667,9 +749,42 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
             consider_entry(&ws, &g->unbounded[i], tmin, &tmax);
         search_hierarchy(g, &ws, tmin, &tmax);
     }
-    if (ws.found)
-        *out = ws.best;
-    return ws.found;
+    return search_result(&ws, out);
+}
+
+/* 4.4.9, 4.4.10: a ray that starts within an alone sphere's ball (refracted
+ * into it, or reflected inside it) and meets the sphere meets nothing
+ * bounded before that: every point of the ray up to the sphere lies in the
+ * ball, widened by the margin, which no other bounded box comes near (a
+ * hit lies in its object's box). Only the unbounded objects can be nearer.
+ * A ray from outside the ball, or that misses the sphere, has the whole
+ * search. */
+int scene_intersect_near(const scene *s, const ray *r, int near_rank, hit *out, geom_ctx *ctx)
+{
+    const scene_geometry *g = s->geometry;
+    const world_entry *e;
+    world_search ws;
+    double tmax = INFINITY, t, reach, limit;
+    vec3 oc;
+    int i;
+    if (!g || !g->bounded_of_rank || near_rank < 0 || near_rank >= g->rank_count ||
+        g->bounded_of_rank[near_rank] < 0 || !(e = &g->bounded[g->bounded_of_rank[near_rank]])->alone)
+        return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
+    oc = vec3_sub(r->origin, e->vector);
+    reach = e->scalar + g->alone_margin;
+    if (!(vec3_dot(oc, oc) <= reach * reach) || !entry_hits_plain(e, r, 0.0, INFINITY, &t, ctx))
+        return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
+    search_start(&ws, r, ctx);
+    for (i = 0; i < g->unbounded_count; i++)
+        consider_entry(&ws, &g->unbounded[i], 0.0, &tmax);
+    /* consider_entry's test of the sphere up to `limit` finds t exactly
+     * when t < limit: its nearest root after 0, already found */
+    limit = ws.found ? fp_next_up(tmax) : tmax;
+    if (t < limit) {
+        hit h = hit_make(e->object, t, 0);
+        consider_hit(&ws, e, &h, &tmax);
+    }
+    return search_result(&ws, out);
 }
 
 /* ---- shadow rays ---- */

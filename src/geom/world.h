@@ -36,6 +36,12 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
  * cells list what a ray in each direction may meet. */
 int scene_intersect_from_eye(const scene *s, const ray *r, hit *out, geom_ctx *ctx);
 
+/* scene_intersect(s, r, 0, infinity, out, ctx), bit for bit, for a ray
+ * that leaves the surface of the object of rank near_rank (its place in
+ * the file; -1: none): a ray inside a glass sphere that nothing else comes
+ * near meets the sphere or an unbounded object, without the hierarchy. */
+int scene_intersect_near(const scene *s, const ray *r, int near_rank, hit *out, geom_ctx *ctx);
+
 /* For shadow rays (4.9.1, 4.4.9): the light that passes between tmin and
  * tmax, the product of the filters of every shadow-casting surface in
  * between (noshadow surfaces are ignored); black as soon as an opaque one
@@ -81,6 +87,7 @@ typedef struct world_stats {
     int left_out_objects;   /* degenerate, warned about and not traced */
     int depth;              /* levels of the hierarchy below its root */
     double prepare_seconds; /* the objects' own prepare (trianglelist hierarchies) */
+    int alone_spheres;      /* glass spheres nothing bounded comes near (scene_intersect_near) */
 } world_stats;
 
 void scene_world_stats(const scene *s, world_stats *out);

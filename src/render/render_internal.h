@@ -24,6 +24,7 @@ typedef struct pending_ray {
     ray r;
     rgb weight;
     int depth;
+    int near_rank; /* the object whose surface the ray leaves (its rank), or -1: a hint for the world */
     uint64_t id; /* identifies the ray for hashed randomness */
 } pending_ray;
 

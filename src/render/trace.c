@@ -113,6 +113,7 @@ typedef struct shading_point {
     double error;  /* bound on the point's error, for ray offsets */
     const texture *texture;
     rgb color;     /* the texture's colour at the point */
+    int rank;      /* the hit object's place in the file: the rays it spawns leave it */
 } shading_point;
 
 static void shading_point_init(const pending_ray *pr, const hit *h, shading_point *sp)
@@ -125,6 +126,7 @@ static void shading_point_init(const pending_ray *pr, const hit *h, shading_poin
     sp->normal = sp->entering ? outward : vec3_neg(outward);
     sp->error = hit_point_error(h, &pr->r, sp->point);
     sp->texture = h->object->texture;
+    sp->rank = h->rank;
 }
 
 /* ambient + the lights (4.4.5-4.4.8), before fog. */
@@ -164,6 +166,7 @@ static void spawn(render_ctx *ctx, const pending_ray *parent, const shading_poin
     child.r.origin = offset_ray_origin(sp->point, sp->normal, direction, sp->error);
     child.weight = weight;
     child.depth = parent->depth + 1;
+    child.near_rank = sp->rank;
     child.id = rng_hash2(parent->id, kind);
     (*counter)++;
     push_ray(ctx, &child);
@@ -200,7 +203,7 @@ static void trace_pending(render_ctx *ctx, const pending_ray *pr, rgb *pixel)
     rgb keep;
     /* depth 1: a camera ray, from the camera's location */
     if (!(pr->depth == 1 ? scene_intersect_from_eye(ctx->scene, &pr->r, &h, &ctx->geom)
-                         : scene_intersect(ctx->scene, &pr->r, 0.0, INFINITY, &h, &ctx->geom))) {
+                         : scene_intersect_near(ctx->scene, &pr->r, pr->near_rank, &h, &ctx->geom))) {
         /* 4.12.12: with fog, a ray to infinity sees only fog. */
         *pixel = rgb_add(*pixel, rgb_mul(pr->weight, rs->fog_distance > 0.0 ? rs->fog_color : rs->background));
         return;
@@ -237,6 +240,7 @@ rgb trace_camera_ray(render_ctx *ctx, const ray *r, uint64_t id)
     first.r = *r;
     first.weight = rgb_make(1.0, 1.0, 1.0);
     first.depth = 1;
+    first.near_rank = -1;
     first.id = id;
     ctx->stats.camera_rays++;
     push_ray(ctx, &first);

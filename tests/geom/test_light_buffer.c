@@ -525,6 +525,81 @@ START_TEST(test_camera_rays_match_the_hierarchy)
 }
 END_TEST
 
+/* Rays from inside glass spheres (refracted into them, reflected inside)
+ * with the sphere's rank as the hint: scene_intersect's hit, bit for bit,
+ * rank included, at several scales; for a glass sphere alone, one that
+ * another sphere overlaps and one that a box comes near (both searched in
+ * full), one a plane cuts (the plane can be nearer), and rays from just
+ * outside. Two of the four are alone. */
+START_TEST(test_rays_near_glass_spheres_match_the_hierarchy)
+{
+    static const double scales[] = {1.0, 1e-120, 1e120, 1e-4};
+    /* centre, radius: alone; overlapped by the next; cut by the plane x = 20;
+     * a box's corner within reach */
+    static const double glass[][4] = {{0, 0, 0, 2}, {8, 0, 0, 2}, {20, 0, 0, 2}, {0, 9, 0, 2}};
+    double k = scales[_i];
+    scene *s = scene_new("near.rl");
+    texture *opaque = calloc(1, sizeof *opaque), *clear = calloc(1, sizeof *clear);
+    geom_ctx ctx;
+    draw d = {61 + (uint64_t)_i, 0};
+    rl_error err;
+    int i, g, rays = (int)test_trials(20000, 1000), hits = 0;
+    world_stats stats;
+    ck_assert_ptr_nonnull(opaque);
+    ck_assert_ptr_nonnull(clear);
+    ck_assert_int_eq(texture_init_default(opaque), 0);
+    ck_assert_int_eq(texture_init_default(clear), 0);
+    clear->filter = rgb_make(0.9, 0.9, 0.9);
+    for (g = 0; g < 4; g++)
+        add_object(s, sphere_new(vec3_scale(vec3_make(glass[g][0], glass[g][1], glass[g][2]), k), glass[g][3] * k), clear,
+                   g + 1);
+    add_object(s, sphere_new(vec3_scale(vec3_make(9.5, 0, 0), k), k), opaque, 5); /* overlaps the second */
+    add_object(s, plane_new(vec3_make(1, 0, 0), 20 * k), opaque, 6);               /* cuts the third */
+    add_object(s, box_new(vec3_scale(vec3_make(1, 10, 1), k), vec3_scale(vec3_make(3, 12, 3), k)), opaque, 7);
+    for (i = 0; i < 40; i++) { /* others all around, none near the first */
+        vec3 c = vec3_scale(vec3_add(next_in_cube(&d, 14.0), vec3_make(0, 0, 20)), k);
+        add_object(s, sphere_new(c, next_range(&d, 0.2, 1.0) * k), opaque, 8 + i);
+    }
+    ck_assert_msg(scene_prepare(s, NULL, &err) == 0, "prepare: %s", err.message);
+    geom_ctx_init(&ctx);
+    for (i = 0; i < rays; i++) {
+        int which = i % 4;
+        vec3 centre = vec3_scale(vec3_make(glass[which][0], glass[which][1], glass[which][2]), k), p;
+        double radius = glass[which][3] * k;
+        hit a, b;
+        int found_a, found_b;
+        ray r;
+        do
+            p = next_in_cube(&d, 1.0);
+        while (vec3_dot(p, p) > 1.0 || vec3_dot(p, p) == 0.0);
+        /* inside, on the surface, or a hair outside it */
+        r.origin = i % 3 == 0   ? vec3_add(centre, vec3_scale(p, radius))
+                   : i % 3 == 1 ? vec3_add(centre, vec3_scale(vec3_normalize(p), radius * (1.0 - 1e-14)))
+                                : vec3_add(centre, vec3_scale(vec3_normalize(p), radius * (1.0 + 1e-12)));
+        r.direction = vec3_normalize(next_in_cube(&d, 1.0));
+        found_a = scene_intersect_near(s, &r, which, &a, &ctx);
+        found_b = scene_intersect(s, &r, 0.0, INFINITY, &b, &ctx);
+        if (!(found_a == found_b && (!found_a || (same_hit(&a, &b) && a.rank == b.rank))))
+            ck_abort_msg("sphere %d, ray %d: near %d at %.17g (rank %d), whole search %d at %.17g (rank %d)", which, i,
+                         found_a, found_a ? a.t : 0.0, found_a ? a.rank : -2, found_b, found_b ? b.t : 0.0,
+                         found_b ? b.rank : -2);
+        if (found_a && a.rank != which)
+            hits++; /* something else was nearer */
+    }
+    ck_assert_msg(hits > rays / 20, "%d rays met another object first: the test is too weak", hits);
+    /* the first (alone) and the third (the plane is unbounded: tested
+     * beside it); not the overlapped one, nor the one the box comes near */
+    scene_world_stats(s, &stats);
+    ck_assert_int_eq(stats.alone_spheres, 2);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+    texture_free(opaque);
+    texture_free(clear);
+    free(opaque);
+    free(clear);
+}
+END_TEST
+
 Suite *suite_light_buffer(void)
 {
     Suite *s = suite_create("light_buffer");
@@ -538,6 +613,7 @@ Suite *suite_light_buffer(void)
     tcase_add_loop_test(tc, test_camera_rays_match_the_hierarchy, 0, 4);
     tcase_add_loop_test(tc, test_soft_shadow_rays_match_the_hierarchy, 0, 4);
     tcase_add_loop_test(tc, test_soft_shadow_shaft_reaches_the_rim, 0, 8);
+    tcase_add_loop_test(tc, test_rays_near_glass_spheres_match_the_hierarchy, 0, 4);
     suite_add_tcase(s, tc);
     return s;
 }
