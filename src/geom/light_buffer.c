@@ -117,9 +117,11 @@ static int face_range(const relative_box *box, int face, int resolution, cell_ra
         return 1;
     }
     ratio_range(box->lo[b], box->hi[b], a0, a1, &u0, &u1);
-    ratio_range(box->lo[c], box->hi[c], a0, a1, &v0, &v1);
-    if (u1 < -1.0 || u0 > 1.0 || v1 < -1.0 || v0 > 1.0)
+    if (u1 < -1.0 || u0 > 1.0)
         return 0; /* seen only in other faces */
+    ratio_range(box->lo[c], box->hi[c], a0, a1, &v0, &v1);
+    if (v1 < -1.0 || v0 > 1.0)
+        return 0;
     out->i0 = cell_of(u0, resolution);
     out->i1 = cell_of(u1, resolution);
     out->j0 = cell_of(v0, resolution);
@@ -132,51 +134,94 @@ static size_t cell_index(int face, int i, int j, int resolution)
     return ((size_t)face * (size_t)resolution + (size_t)j) * (size_t)resolution + (size_t)i;
 }
 
-/* Entries the lists would hold at this resolution (stops counting past
- * limit). */
-static size_t count_entries(const relative_box *boxes, const unsigned char *casts, int count, int resolution,
-                            size_t limit)
+/* The cells of every item, found once for the count and the fill: item n
+ * covers the ranges first[n] .. first[n + 1] - 1 (at most FACES). A range
+ * fits in bytes, the resolution being at most 256. */
+#if MAX_RESOLUTION > 256
+#error "an item's cells are kept in bytes: at most 256 a face edge"
+#endif
+typedef struct item_cells {
+    unsigned char face, i0, i1, j0, j1;
+} item_cells;
+
+typedef struct cell_lists {
+    item_cells *ranges; /* FACES count */
+    size_t *first;      /* count + 1 */
+} cell_lists;
+
+/* Finds the items' cells at this resolution and returns the entries the
+ * lists would hold; stops past limit (the lists are then incomplete). */
+static size_t find_cells(const relative_box *boxes, const unsigned char *casts, int count, int resolution,
+                         size_t limit, cell_lists *cells)
 {
-    size_t total = 0;
+    size_t total = 0, used = 0;
     int n, face;
     for (n = 0; n < count && total <= limit; n++) {
+        cells->first[n] = used;
         if (!casts[n])
             continue;
         for (face = 0; face < FACES; face++) {
             cell_range r;
-            if (face_range(&boxes[n], face, resolution, &r))
-                total += (size_t)(r.i1 - r.i0 + 1) * (size_t)(r.j1 - r.j0 + 1);
+            item_cells *c = &cells->ranges[used];
+            if (!face_range(&boxes[n], face, resolution, &r))
+                continue;
+            total += (size_t)(r.i1 - r.i0 + 1) * (size_t)(r.j1 - r.j0 + 1);
+            c->face = (unsigned char)face;
+            c->i0 = (unsigned char)r.i0, c->i1 = (unsigned char)r.i1;
+            c->j0 = (unsigned char)r.j0, c->j1 = (unsigned char)r.j1;
+            used++;
         }
     }
+    cells->first[n] = used;
     return total;
 }
 
-/* Counting pass (fill 0: starts[k] += entries) or filling pass (fill 1:
+/* Counting pass (touched given: starts[k] += entries, and each row that
+ * gets any marked in touched[face R + j]) or filling pass (touched NULL:
  * starts[k] holds the end of cell k; each item, last first, goes into the
  * place before it, so that starts[k] ends as the start of cell k and every
  * cell is in the order given). */
-static void place_items(light_buffer *lb, const relative_box *boxes, const unsigned char *casts, int count,
-                        const uint32_t *order, int fill)
+static void place_items(light_buffer *lb, const cell_lists *cells, int count, const uint32_t *order,
+                        unsigned char *touched)
 {
-    int m, n, face, i, j, resolution = lb->resolution;
+    int m, n, i, j, resolution = lb->resolution;
+    size_t c;
     for (m = 0; m < count; m++) {
-        int at = fill ? count - 1 - m : m;
+        int at = touched ? m : count - 1 - m;
         n = order ? (int)order[at] : at;
-        if (!casts[n])
-            continue;
-        for (face = 0; face < FACES; face++) {
-            cell_range r;
-            if (!face_range(&boxes[n], face, resolution, &r))
-                continue;
-            for (j = r.j0; j <= r.j1; j++)
-                for (i = r.i0; i <= r.i1; i++) {
-                    size_t k = cell_index(face, i, j, resolution);
-                    if (fill)
-                        lb->items[--lb->starts[k]] = (uint32_t)n;
-                    else
-                        lb->starts[k]++;
+        for (c = cells->first[n]; c < cells->first[n + 1]; c++) {
+            const item_cells *r = &cells->ranges[c];
+            for (j = r->j0; j <= r->j1; j++) {
+                uint32_t *row = lb->starts + cell_index(r->face, 0, j, resolution);
+                if (touched) {
+                    touched[(size_t)r->face * (size_t)resolution + (size_t)j] = 1;
+                    for (i = r->i0; i <= r->i1; i++)
+                        row[i]++;
+                } else {
+                    for (i = r->i0; i <= r->i1; i++)
+                        lb->items[--row[i]] = (uint32_t)n;
                 }
+            }
         }
+    }
+}
+
+/* starts[k] += starts[k - 1] over the cells: the one pass over all of
+ * them, where most rows hold nothing (each of their cells ends where the
+ * rows before end). */
+static void sum_starts(uint32_t *starts, const unsigned char *touched, int resolution)
+{
+    size_t rows = (size_t)FACES * (size_t)resolution, row, k, width = (size_t)resolution;
+    uint32_t sum = 0;
+    for (row = 0; row < rows; row++) {
+        uint32_t *cell = starts + row * width;
+        if (!touched[row]) {
+            for (k = 0; k < width; k++)
+                cell[k] = sum;
+            continue;
+        }
+        for (k = 0; k < width; k++)
+            cell[k] = sum += cell[k];
     }
 }
 
@@ -201,26 +246,38 @@ static int first_resolution(int count)
 static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigned char *casts, int count,
                       const uint32_t *order)
 {
-    size_t cells, total, k, limit = (size_t)ENTRIES_PER_ITEM * (size_t)count;
+    size_t cells, total, limit = (size_t)ENTRIES_PER_ITEM * (size_t)count;
+    cell_lists lists;
+    unsigned char *touched = NULL;
+    int status = -1;
+    lists.ranges = rl_malloc_array((size_t)count, FACES * sizeof *lists.ranges);
+    lists.first = rl_malloc_array((size_t)count + 1, sizeof *lists.first);
+    if (!lists.ranges || !lists.first)
+        goto done;
     for (;;) {
         cells = (size_t)FACES * (size_t)lb->resolution * (size_t)lb->resolution;
-        total = count_entries(boxes, casts, count, lb->resolution, limit + ENTRIES_PER_CELL * cells);
+        total = find_cells(boxes, casts, count, lb->resolution, limit + ENTRIES_PER_CELL * cells, &lists);
         if (total <= limit + ENTRIES_PER_CELL * cells || lb->resolution == 1)
             break;
         lb->resolution /= 2;
     }
     if (total > UINT32_MAX)
-        return -1;
+        goto done;
     lb->starts = calloc(cells + 1, sizeof *lb->starts);
     lb->items = rl_malloc_array(total > 0 ? total : 1, sizeof *lb->items);
-    if (!lb->starts || !lb->items)
-        return -1;
-    place_items(lb, boxes, casts, count, order, 0);
-    for (k = 1; k < cells; k++)
-        lb->starts[k] += lb->starts[k - 1]; /* the end of cell k */
+    touched = calloc((size_t)FACES * (size_t)lb->resolution, 1);
+    if (!lb->starts || !lb->items || !touched)
+        goto done;
+    place_items(lb, &lists, count, order, touched);
+    sum_starts(lb->starts, touched, lb->resolution); /* the end of each cell */
     lb->starts[cells] = (uint32_t)total;
-    place_items(lb, boxes, casts, count, order, 1);
-    return 0;
+    place_items(lb, &lists, count, order, NULL);
+    status = 0;
+done:
+    free(lists.ranges);
+    free(lists.first);
+    free(touched);
+    return status;
 }
 
 light_buffer *light_buffer_build(vec3 light, double radius, const bbox *boxes, const unsigned char *casts, int count,

@@ -61,24 +61,19 @@ static vec3 near_point(draw *d, vec3 c, double radius)
     return vec3_add(c, vec3_scale(p, radius));
 }
 
-/* Rays end at the light, or (radius > 0) within that radius of it. */
-static void check_cells(double s, double radius, uint64_t seed)
+/* Rays end at the light, or (radius > 0) within that radius of it: every
+ * box a ray meets is in its cell. Returns the buffer's resolution. */
+static int check_cells_of(draw *d, double s, double radius, vec3 light, const bbox *boxes,
+                          const unsigned char *casts)
 {
-    bbox boxes[BOXES];
-    unsigned char casts[BOXES];
-    draw d;
-    vec3 light;
     light_buffer *lb;
-    int i, n, rays = (int)test_trials(20000, 1000), met = 0;
-    d.seed = seed;
-    d.n = 0;
-    light = vec3_scale(next_in_cube(&d, 6.0), s);
-    make_boxes(&d, s, light, boxes, casts);
+    int i, n, rays = (int)test_trials(20000, 1000), met = 0, resolution;
     lb = light_buffer_build(light, radius * s, boxes, casts, BOXES, NULL);
     ck_assert_ptr_nonnull(lb);
-    ck_assert_int_ge(light_buffer_resolution(lb), 1);
+    resolution = light_buffer_resolution(lb);
+    ck_assert_int_ge(resolution, 1);
     for (i = 0; i < rays; i++) {
-        vec3 origin = ray_origin(&d, s, light, boxes), target = near_point(&d, light, radius * s);
+        vec3 origin = ray_origin(d, s, light, boxes), target = near_point(d, light, radius * s);
         vec3 delta = vec3_sub(target, origin);
         double distance = vec3_length(delta);
         const uint32_t *items;
@@ -114,6 +109,20 @@ static void check_cells(double s, double radius, uint64_t seed)
     }
     ck_assert_msg(met > rays / 2, "scale %g: only %d boxes met by %d rays: the test is too weak", s, met, rays);
     light_buffer_free(lb);
+    return resolution;
+}
+
+static void check_cells(double s, double radius, uint64_t seed)
+{
+    bbox boxes[BOXES];
+    unsigned char casts[BOXES];
+    draw d;
+    vec3 light;
+    d.seed = seed;
+    d.n = 0;
+    light = vec3_scale(next_in_cube(&d, 6.0), s);
+    make_boxes(&d, s, light, boxes, casts);
+    check_cells_of(&d, s, radius, light, boxes, casts);
 }
 
 START_TEST(test_cells_hold_every_box_the_ray_meets)
@@ -128,6 +137,26 @@ START_TEST(test_cells_hold_every_box_a_ray_to_the_disc_meets)
 {
     static const double radii[] = {0.05, 0.5, 3.0};
     check_cells(1.0, radii[_i], 201 + (uint64_t)_i);
+}
+END_TEST
+
+/* Boxes so large that their lists would pass the entries' limit at the
+ * first resolution: the cells are made coarser (each item's cells found
+ * again), and still hold every box a ray meets. */
+START_TEST(test_cells_made_coarser_hold_every_box)
+{
+    bbox boxes[BOXES];
+    unsigned char casts[BOXES];
+    draw d = {301, 0};
+    vec3 light = vec3_make(1.0, -2.0, 0.5);
+    int i;
+    for (i = 0; i < BOXES; i++) {
+        vec3 c = next_in_cube(&d, 10.0), half = vec3_make(next_range(&d, 3.0, 9.0), next_range(&d, 3.0, 9.0),
+                                                        next_range(&d, 3.0, 9.0));
+        boxes[i] = bbox_make(vec3_sub(c, half), vec3_add(c, half));
+        casts[i] = i % 7 != 3;
+    }
+    ck_assert_int_lt(check_cells_of(&d, 1.0, 0.0, light, boxes, casts), 64);
 }
 END_TEST
 
@@ -370,6 +399,7 @@ Suite *suite_light_buffer(void)
     TCase *tc = tcase_create("cells");
     tcase_add_loop_test(tc, test_cells_hold_every_box_the_ray_meets, 0, 7);
     tcase_add_loop_test(tc, test_cells_hold_every_box_a_ray_to_the_disc_meets, 0, 3);
+    tcase_add_test(tc, test_cells_made_coarser_hold_every_box);
     tcase_add_test(tc, test_cells_are_selective);
     tcase_add_test(tc, test_out_of_range);
     tcase_add_test(tc, test_boxes_around_the_light);
