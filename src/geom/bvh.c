@@ -222,6 +222,8 @@ static void fill_bins(const build_state *st, int begin, int end, const range_bou
         b->active[axis] = vec3_get(rb->centroids.hi, axis) > vec3_get(rb->centroids.lo, axis);
         b->lo[axis] = vec3_get(rb->centroids.lo, axis);
         b->scale[axis] = b->active[axis] ? bin_scale(&rb->centroids, axis) : 0.0;
+        if (!b->active[axis])
+            continue; /* never filled, never swept */
         for (i = 0; i < BVH_BINS; i++) {
             for (k = 0; k < 6; k++)
                 b->bounds[axis][i].low[k] = INFINITY;
