@@ -51,6 +51,11 @@ int colormap_set(colormap *map, const colormap_entry *entries, int count)
     colormap_entry *copy = NULL;
     if (count < 0)
         return -1;
+    if (count > 0 && count == map->count && map->entries) {
+        /* as many as before (a colour replacing a colour): in place */
+        memmove(map->entries, entries, (size_t)count * sizeof *copy);
+        return 0;
+    }
     if (count > 0) {
         if ((size_t)count > (size_t)-1 / sizeof *copy)
             return -1;

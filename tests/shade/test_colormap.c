@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "raylab/texture.h"
 #include "support.h"
@@ -83,6 +84,30 @@ START_TEST(color_makes_two_entries_to_black)
 }
 END_TEST
 
+/* A map replaced by as many entries is written in place (the same
+ * memory), by another count in new memory; either way it holds exactly
+ * the new entries, even when they are read from the map itself. */
+START_TEST(replacing_keeps_only_the_new_entries)
+{
+    static const colormap_entry three[3] = {{0.0, {1, 0, 0}}, {0.25, {0, 1, 0}}, {1.0, {0, 0, 1}}};
+    static const colormap_entry other[3] = {{0.0, {0, 0, 0}}, {0.75, {1, 1, 1}}, {1.0, {0.5, 0.5, 0.5}}};
+    colormap m = {NULL, 0};
+    const colormap_entry *memory;
+    ck_assert_int_eq(colormap_set(&m, three, 3), 0);
+    memory = m.entries;
+    ck_assert_int_eq(colormap_set(&m, other, 3), 0);
+    ck_assert_ptr_eq(m.entries, memory);
+    ck_assert_int_eq(m.count, 3);
+    ck_assert(memcmp(m.entries, other, sizeof other) == 0);
+    ck_assert_int_eq(colormap_set(&m, m.entries, 3), 0); /* from itself */
+    ck_assert(memcmp(m.entries, other, sizeof other) == 0);
+    ck_assert_int_eq(colormap_set_single(&m, rgb_make(0.2, 0.4, 0.6)), 0);
+    ck_assert_int_eq(m.count, 2);
+    ck_assert_rgb_near(colormap_lookup(&m, 0.5), 0.1, 0.2, 0.3, 1e-15, "two entries after three");
+    colormap_free(&m);
+}
+END_TEST
+
 /* Equal positions make a hard step; at the step the later entry wins. */
 START_TEST(equal_positions_make_a_hard_step)
 {
@@ -155,6 +180,7 @@ Suite *suite_colormap(void)
                         (int)(sizeof rainbow_cases / sizeof rainbow_cases[0]));
     tcase_add_test(tc, nan_index_counts_as_zero);
     tcase_add_test(tc, color_makes_two_entries_to_black);
+    tcase_add_test(tc, replacing_keeps_only_the_new_entries);
     tcase_add_test(tc, equal_positions_make_a_hard_step);
     tcase_add_test(tc, no_fixed_limit_on_entries);
     tcase_add_test(tc, ends_hold_outside_the_entries);
