@@ -3,13 +3,9 @@
 #include <math.h>
 #include <string.h>
 
-affine affine_identity(void)
-{
-    affine a;
-    memset(&a, 0, sizeof a);
-    a.m[0][0] = a.m[1][1] = a.m[2][2] = 1.0;
-    return a;
-}
+static const affine identity_map = {{{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}}};
+
+affine affine_identity(void) { return identity_map; }
 
 affine affine_scaling(vec3 f)
 {
@@ -79,6 +75,10 @@ affine affine_compose(const affine *outer, const affine *inner)
 {
     affine r;
     int i, j;
+    /* Every object's maps start as the identity: its product with itself
+     * is itself, bit for bit (sums of 1 * 1 and of +0 products). */
+    if (affine_is_identity(outer) && affine_is_identity(inner))
+        return identity_map;
     for (i = 0; i < 3; i++) {
         for (j = 0; j < 4; j++) {
             double sum = outer->m[i][0] * inner->m[0][j] + outer->m[i][1] * inner->m[1][j] +
@@ -91,11 +91,7 @@ affine affine_compose(const affine *outer, const affine *inner)
     return r;
 }
 
-int affine_is_identity(const affine *a)
-{
-    affine id = affine_identity();
-    return memcmp(id.m, a->m, sizeof id.m) == 0;
-}
+int affine_is_identity(const affine *a) { return memcmp(identity_map.m, a->m, sizeof identity_map.m) == 0; }
 
 xform xform_identity(void)
 {
