@@ -170,11 +170,15 @@ static char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? (char)(c - 'A' +
 
 int token_is(const token *t, const char *keyword)
 {
-    size_t i;
-    for (i = 0; i < t->length; i++)
-        if (keyword[i] == '\0' || ascii_lower(t->text[i]) != keyword[i])
+    const char *text = t->text;
+    size_t i, n = t->length;
+    for (i = 0; i < n; i++) {
+        char c = ascii_lower(text[i]);
+        /* a keyword's NUL ends the comparison even when the text has one */
+        if (c != keyword[i] || c == '\0')
             return 0;
-    return keyword[t->length] == '\0';
+    }
+    return keyword[n] == '\0';
 }
 
 void token_quote(const token *t, char *buffer, size_t size)

@@ -46,14 +46,21 @@ typedef struct object_build {
 
 static void build_init(object_build *b, const token *opener, const char *kind, int closed)
 {
-    memset(b, 0, sizeof *b);
+    /* Field by field: the bounding volume (most of the struct) is read
+     * only once bounding_section has written it (has_bounding). */
     b->opener = *opener;
     b->kind = kind;
     b->closed = closed;
+    b->is_csg = 0;
+    b->texture = NULL;
     b->xf = xform_identity();
-    b->texture_frame = xform_identity();
-    b->bounding_frame = xform_identity();
+    b->texture_frame = b->xf;
+    b->has_bounding = 0;
+    b->bounding_frame = b->xf;
+    b->inverted = b->shadow_set = 0;
     b->casts_shadow = 1;
+    b->general_seen = 0;
+    b->general_loc = opener->loc;
 }
 
 /* ---- bounding volumes (4.8.1) ---- */

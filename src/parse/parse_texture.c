@@ -19,7 +19,7 @@
 
 texture *parse_new_texture(parser *p, const texture *base, srcloc loc)
 {
-    texture *t = calloc(1, sizeof *t);
+    texture *t = malloc(sizeof *t); /* written whole by texture_copy or texture_init_default */
     int status;
     if (!t)
         parse_out_of_memory(p);

@@ -131,9 +131,14 @@ void parse_check_end(parser *p, const token *opener)
 
 int parse_keyword_index(const parser *p, const keyword_list *list)
 {
+    /* Keywords are lower case: one byte of the token, lowered once,
+     * passes over most of them without a call. */
+    char first = p->tok.length > 0 ? p->tok.text[0] : '\0';
     int i;
+    if (first >= 'A' && first <= 'Z')
+        first = (char)(first - 'A' + 'a');
     for (i = 0; list->keywords[i]; i++)
-        if (token_is(&p->tok, list->keywords[i]))
+        if (list->keywords[i][0] == first && token_is(&p->tok, list->keywords[i]))
             return i;
     return -1;
 }
@@ -725,7 +730,11 @@ static void scene_rule(parser *p)
 {
     parse_next(p);
     while (p->tok.kind != TOKEN_EOF) {
-        if (token_is(&p->tok, "globals:"))
+        /* objects first: a scene is mostly made of them (the section
+         * words are all different, so the order decides nothing else) */
+        if (parse_is_object_section(&p->tok))
+            top_level_object(p);
+        else if (token_is(&p->tok, "globals:"))
             globals_section(p);
         else if (token_is(&p->tok, "light:"))
             light_section(p);
@@ -735,8 +744,6 @@ static void scene_rule(parser *p)
             deftexture_section(p);
         else if (token_is(&p->tok, "deftransform:"))
             deftransform_section(p);
-        else if (parse_is_object_section(&p->tok))
-            top_level_object(p);
         else
             stray_token(p);
     }

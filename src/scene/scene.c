@@ -69,7 +69,8 @@ void scene_free(scene *s)
         scene_geometry_free(s->geometry);
     for (i = 0; i < s->all_object_count; i++) {
         object *o = s->all_objects[i];
-        free(o->bounding);
+        if (o->bounding)
+            free(o->bounding);
         if (o->ops && o->ops->destroy)
             o->ops->destroy(o);
         else
