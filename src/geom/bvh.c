@@ -296,6 +296,36 @@ static void best_split_on_axis(const build_state *st, const binning *b, int axis
     }
 }
 
+/* best_sah_split's answer for two items, without bins. Along an axis
+ * with extent the lower centroid is in bin 0 and the other in bin 15
+ * (f = 0, and f >= 1), so the one plane splits them one each way, at the
+ * same cost on every such axis (the two measures added in either order):
+ * the first such axis is the answer, as in the sweeps' strict comparison. */
+static void best_split_of_two(const build_state *st, int begin, const range_bounds *rb, double node_measure,
+                              split *best)
+{
+    vec3 first = kept_centroid_at(st, begin), second = kept_centroid_at(st, begin + 1);
+    int axis;
+    for (axis = 0; axis < 3; axis++) {
+        int lower;
+        bbox left, right;
+        if (!(vec3_get(rb->centroids.hi, axis) > vec3_get(rb->centroids.lo, axis)))
+            continue;
+        lower = vec3_get(first, axis) < vec3_get(second, axis) ? begin : begin + 1;
+        left = negated_box_at(st, lower); /* the bins' boxes, high corners back */
+        right = negated_box_at(st, lower == begin ? begin + 1 : begin);
+        best->axis = axis;
+        best->bin = 1;
+        best->cost = st->options->traversal_cost +
+                     st->options->intersection_cost *
+                         (box_measure(left, best->use_area) * 1 + box_measure(right, best->use_area) * 1) /
+                         node_measure;
+        best->left_box = left;
+        best->right_box = right;
+        return;
+    }
+}
+
 static split best_sah_split(const build_state *st, int begin, int end, const range_bounds *rb)
 {
     binning bins;
@@ -309,6 +339,10 @@ static split best_sah_split(const build_state *st, int begin, int end, const ran
     node_measure = box_measure(rb->box, best.use_area);
     if (node_measure == 0.0)
         return best; /* every item is one point: nothing to separate */
+    if (end - begin == 2) {
+        best_split_of_two(st, begin, rb, node_measure, &best);
+        return best;
+    }
     fill_bins(st, begin, end, rb, &bins);
     for (axis = 0; axis < 3; axis++)
         if (bins.active[axis])

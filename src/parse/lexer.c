@@ -130,8 +130,10 @@ int lexer_next(lexer *lx, token *out, rl_error *err)
 {
     const char *source = lx->source;
     const size_t size = lx->size;
-    size_t start, i;
-    if (skip_blanks(lx, err) != 0)
+    size_t start = lx->position, i;
+    /* A word most often starts right after the blank that ended the last
+     * one (consumed with it): then there is nothing to skip. */
+    if ((start >= size || char_classes[(unsigned char)source[start]] != CHAR_WORD) && skip_blanks(lx, err) != 0)
         return -1;
     start = lx->position;
     out->loc = lexer_location(lx, start);
