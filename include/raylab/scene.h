@@ -97,6 +97,7 @@ typedef struct globals {
 } globals;
 
 typedef struct scene_geometry scene_geometry; /* acceleration, built by scene_prepare */
+typedef struct scene_texture_block scene_texture_block; /* scene_new_texture's storage */
 
 typedef struct scene {
     char *file; /* the scene's path; every srcloc.file points here */
@@ -112,8 +113,11 @@ typedef struct scene {
     /* Ownership lists: everything the parser made, freed by scene_free. */
     object **all_objects;
     int all_object_count, all_object_capacity;
-    texture **textures;
+    texture **textures; /* every texture: what each holds is freed by scene_free */
     int texture_count, texture_capacity;
+    texture **lone_textures; /* those of scene_own_texture, whose memory is freed one by one */
+    int lone_texture_count, lone_texture_capacity;
+    scene_texture_block *texture_blocks; /* those of scene_new_texture, freed a block at a time */
     struct scene_image **images; /* loaded image files, each once; stable addresses */
     int image_count, image_capacity;
     char **strings;
@@ -147,6 +151,12 @@ void scene_free(scene *s);
  * the item is freed). */
 int scene_own_object(scene *s, object *o);
 int scene_own_texture(scene *s, texture *t);
+/* A new texture the scene owns, a copy of base (texture_copy) or, when
+ * base is NULL, the defaults (texture_init_default); NULL when out of
+ * memory. Its memory is one of a block of many, freed with the scene: no
+ * allocation of its own, as a malloc'd texture given to scene_own_texture
+ * has. */
+texture *scene_new_texture(scene *s, const texture *base);
 int scene_add_top_level(scene *s, object *o);
 int scene_add_light(scene *s, const light *l);
 /* A copy of text that lives as long as the scene (NULL when out of memory). */

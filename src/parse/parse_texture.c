@@ -19,16 +19,8 @@
 
 texture *parse_new_texture(parser *p, const texture *base, srcloc loc)
 {
-    texture *t = malloc(sizeof *t); /* written whole by texture_copy or texture_init_default */
-    int status;
+    texture *t = scene_new_texture(p->scene, base);
     if (!t)
-        parse_out_of_memory(p);
-    status = base ? texture_copy(t, base) : texture_init_default(t);
-    if (status != 0) {
-        free(t);
-        parse_out_of_memory(p);
-    }
-    if (scene_own_texture(p->scene, t) != 0)
         parse_out_of_memory(p);
     t->loc = loc;
     return t;

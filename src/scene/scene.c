@@ -2,6 +2,7 @@
  * node the parser makes, and the image cache of 4.4.11. */
 #include "raylab/scene.h"
 
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -60,6 +61,25 @@ scene *scene_new(const char *file)
     return s;
 }
 
+/* scene_new_texture's blocks, newest first; each holds twice the
+ * textures of the one before. */
+struct scene_texture_block {
+    scene_texture_block *next;
+    int capacity, used;
+    texture textures[]; /* capacity of them */
+};
+
+#define FIRST_TEXTURE_BLOCK 16
+
+static void free_texture_blocks(scene_texture_block *b)
+{
+    while (b) {
+        scene_texture_block *next = b->next;
+        free(b);
+        b = next;
+    }
+}
+
 void scene_free(scene *s)
 {
     int i;
@@ -76,10 +96,11 @@ void scene_free(scene *s)
         else
             free(o);
     }
-    for (i = 0; i < s->texture_count; i++) {
+    for (i = 0; i < s->texture_count; i++)
         texture_free(s->textures[i]);
-        free(s->textures[i]);
-    }
+    for (i = 0; i < s->lone_texture_count; i++)
+        free(s->lone_textures[i]);
+    free_texture_blocks(s->texture_blocks);
     for (i = 0; i < s->image_count; i++) {
         free(s->images[i]->path);
         raster_free(&s->images[i]->raster);
@@ -95,6 +116,7 @@ void scene_free(scene *s)
     free(s->objects);
     free(s->lights);
     free(s->textures);
+    free(s->lone_textures);
     free(s->images);
     free(s->strings);
     free(s->file);
@@ -118,17 +140,68 @@ int scene_own_object(scene *s, object *o)
     return 0;
 }
 
-int scene_own_texture(scene *s, texture *t)
+/* Adds t to textures[] (0), or -1 when out of memory. */
+static int list_texture(scene *s, texture *t)
 {
     texture **grown = rl_grow_array(s->textures, &s->texture_capacity, s->texture_count + 1, sizeof *s->textures);
-    if (!grown) {
+    if (!grown)
+        return -1;
+    s->textures = grown;
+    s->textures[s->texture_count++] = t;
+    return 0;
+}
+
+int scene_own_texture(scene *s, texture *t)
+{
+    texture **grown = rl_grow_array(s->lone_textures, &s->lone_texture_capacity, s->lone_texture_count + 1,
+                                    sizeof *s->lone_textures);
+    if (grown)
+        s->lone_textures = grown;
+    if (!grown || list_texture(s, t) != 0) {
         texture_free(t);
         free(t);
         return -1;
     }
-    s->textures = grown;
-    s->textures[s->texture_count++] = t;
+    s->lone_textures[s->lone_texture_count++] = t;
     return 0;
+}
+
+/* The newest block, with a place free (a new one when it is full), or
+ * NULL when out of memory. */
+static scene_texture_block *texture_block_with_room(scene *s)
+{
+    scene_texture_block *b = s->texture_blocks, *grown;
+    int capacity;
+    if (b && b->used < b->capacity)
+        return b;
+    capacity = b ? (b->capacity < INT_MAX / 2 ? 2 * b->capacity : b->capacity) : FIRST_TEXTURE_BLOCK;
+    if ((size_t)capacity > ((size_t)-1 - sizeof *grown) / sizeof grown->textures[0])
+        return NULL;
+    grown = malloc(sizeof *grown + (size_t)capacity * sizeof grown->textures[0]);
+    if (!grown)
+        return NULL;
+    grown->next = b;
+    grown->capacity = capacity;
+    grown->used = 0;
+    s->texture_blocks = grown;
+    return grown;
+}
+
+texture *scene_new_texture(scene *s, const texture *base)
+{
+    scene_texture_block *b = texture_block_with_room(s);
+    texture *t;
+    if (!b)
+        return NULL;
+    t = &b->textures[b->used];
+    if ((base ? texture_copy(t, base) : texture_init_default(t)) != 0)
+        return NULL;
+    if (list_texture(s, t) != 0) {
+        texture_free(t);
+        return NULL;
+    }
+    b->used++;
+    return t;
 }
 
 int scene_add_top_level(scene *s, object *o)

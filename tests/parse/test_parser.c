@@ -1,6 +1,7 @@
 /* The parser: every section and keyword, every default of chapter 4, and
  * what textures and transforms attach to. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -521,6 +522,48 @@ START_TEST(late_shape_keyword_warns)
 }
 END_TEST
 
+/* Many textures (the scene keeps them in blocks of 16, 32, 64, ...):
+ * each object has its own, with its own colour and what the Deftexture
+ * before it gives; the hard-coded default among them, and a texture
+ * given to the scene on its own beside them, all freed with the scene. */
+START_TEST(many_textures_each_its_own)
+{
+    enum { SPHERES = 300 };
+    size_t size = 200 + SPHERES * 96, used = 0;
+    char *text = malloc(size);
+    texture *lone = malloc(sizeof *lone);
+    scene *s;
+    int i, k;
+    ck_assert_ptr_nonnull(text);
+    ck_assert_ptr_nonnull(lone);
+    for (i = 0; i < SPHERES; i++) {
+        if (i == SPHERES / 2)
+            used += (size_t)snprintf(text + used, size - used, "Deftexture: phong 0.75 :end ");
+        used += (size_t)snprintf(text + used, size - used, "Sphere: centre %d 0 0 texture: color %d 0 1 :end :end ",
+                                 i, i % 2);
+    }
+    snprintf(text + used, size - used, "%s", LIGHT);
+    s = parse_ok(text);
+    ck_assert_int_eq(s->object_count, SPHERES);
+    ck_assert_int_eq(s->texture_count, SPHERES + 2); /* and the hard-coded default and the Deftexture */
+    for (i = 0; i < SPHERES; i++) {
+        const texture *t = s->objects[i]->texture;
+        if (t->map.count != 2 || t->map.entries[0].color.r != (double)(i % 2) || t->map.entries[0].color.b != 1.0)
+            ck_abort_msg("sphere %d: not its own colour", i);
+        if (t->phong != (i < SPHERES / 2 ? 0.3 : 0.75))
+            ck_abort_msg("sphere %d: phong %g, not its Deftexture's", i, t->phong);
+        for (k = 0; k < i; k++)
+            if (s->objects[k]->texture == t)
+                ck_abort_msg("spheres %d and %d share a texture", k, i);
+    }
+    ck_assert_int_eq(texture_init_default(lone), 0);
+    ck_assert_int_eq(scene_own_texture(s, lone), 0);
+    ck_assert_int_eq(s->texture_count, SPHERES + 3);
+    scene_free(s);
+    free(text);
+}
+END_TEST
+
 Suite *suite_parser(void)
 {
     Suite *s = suite_create("parser");
@@ -543,6 +586,7 @@ Suite *suite_parser(void)
     tcase_add_test(tc, modifiers_and_bounding);
     tcase_add_test(tc, case_and_layout);
     tcase_add_test(tc, late_shape_keyword_warns);
+    tcase_add_test(tc, many_textures_each_its_own);
     suite_add_tcase(s, tc);
     return s;
 }
