@@ -106,8 +106,9 @@ static void ratio_range(double b0, double b1, double a0, double a1, double *low,
  * seen in; 0 when none. */
 static int face_range(const relative_box *box, int face, int resolution, cell_range *out)
 {
-    int a = face / 2, b = (a + 1) % 3, c = (a + 2) % 3;
-    double a0 = face % 2 ? -box->hi[a] : box->lo[a], a1 = face % 2 ? -box->lo[a] : box->hi[a];
+    static const unsigned char next_axes[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+    unsigned a = (unsigned)face >> 1, negative = (unsigned)face & 1u, b = next_axes[a][0], c = next_axes[a][1];
+    double a0 = negative ? -box->hi[a] : box->lo[a], a1 = negative ? -box->lo[a] : box->hi[a];
     double u0, u1, v0, v1;
     if (box->near_light || !(a0 > 0.0)) {
         if (!box->near_light && !(a1 > 0.0))
