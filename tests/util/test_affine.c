@@ -3,6 +3,7 @@
  * beyond a full turn; other angles follow the formula; composition order;
  * the inverse of each step. */
 #include <math.h>
+#include <string.h>
 
 #include "raylab/affine.h"
 #include "support.h"
@@ -138,6 +139,43 @@ START_TEST(steps_and_their_inverses)
 }
 END_TEST
 
+/* The product by the formula, each entry summed left to right. */
+static affine formula_compose(const affine *outer, const affine *inner)
+{
+    affine r;
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 4; j++) {
+            r.m[i][j] = outer->m[i][0] * inner->m[0][j] + outer->m[i][1] * inner->m[1][j] +
+                        outer->m[i][2] * inner->m[2][j];
+            if (j == 3)
+                r.m[i][j] += outer->m[i][3];
+        }
+    return r;
+}
+
+/* affine_compose is the formula bit for bit, its short cut for two
+ * identities included, and maps that only compare equal to the identity
+ * (a -0 in them) take the formula's signs of zero. */
+START_TEST(compose_is_the_formula_bit_for_bit)
+{
+    affine id = affine_identity(), signed_zero = affine_identity(), moved = affine_translation(vec3_make(-0.0, 2, 0));
+    affine turned = affine_rotation_degrees(vec3_make(30, -45, 10));
+    const affine *maps[4];
+    int a, b;
+    signed_zero.m[0][1] = -0.0;
+    signed_zero.m[2][3] = -0.0;
+    ck_assert(affine_is_identity(&id) && !affine_is_identity(&signed_zero));
+    maps[0] = &id, maps[1] = &signed_zero, maps[2] = &moved, maps[3] = &turned;
+    for (a = 0; a < 4; a++)
+        for (b = 0; b < 4; b++) {
+            affine got = affine_compose(maps[a], maps[b]), want = formula_compose(maps[a], maps[b]);
+            if (memcmp(&got.m, &want.m, sizeof got.m) != 0)
+                ck_abort_msg("maps %d and %d: not the formula's bits", a, b);
+        }
+}
+END_TEST
+
 Suite *suite_affine(void)
 {
     Suite *s = suite_create("affine");
@@ -147,6 +185,7 @@ Suite *suite_affine(void)
     tcase_add_test(tc, other_angles_follow_the_formula);
     tcase_add_test(tc, rotations_apply_x_then_y_then_z);
     tcase_add_test(tc, steps_and_their_inverses);
+    tcase_add_test(tc, compose_is_the_formula_bit_for_bit);
     suite_add_tcase(s, tc);
     return s;
 }
