@@ -70,6 +70,7 @@ render_ctx *render_ctx_new(const scene *s, const render_settings *rs, rl_error *
     camera_frame_init(&ctx->camera, &s->camera, rs->width, rs->height);
     geom_ctx_init(&ctx->geom);
     ctx->cache_row = -1;
+    ctx->cache_stamp = 1;
     ctx->cells = ctx->settings.aa_level >= 1 ? 1 << (ctx->settings.aa_level - 1) : 0;
     if (ctx->cells && allocate_cache(ctx, err) != 0) {
         render_ctx_free(ctx);
@@ -224,7 +225,7 @@ static rgb trace_top_sample(render_ctx *ctx, long gx, double px, double py, uint
 static rgb grid_sample(render_ctx *ctx, long gx, int local_y, int y)
 {
     aa_sample *cell = &ctx->cache[(long)local_y * ctx->cache_columns + gx];
-    if (!cell->done) {
+    if (cell->stamp != ctx->cache_stamp) {
         long gy = (long)y * ctx->cells + local_y;
         uint64_t id = rng_hash4((uint64_t)gx, (uint64_t)gy, (uint64_t)ctx->settings.aa_level, 1);
         double px, py;
@@ -233,7 +234,7 @@ static rgb grid_sample(render_ctx *ctx, long gx, int local_y, int y)
             cell->color = trace_top_sample(ctx, gx, px, py, id);
         else
             cell->color = trace_through(ctx, px, py, id);
-        cell->done = 1;
+        cell->stamp = ctx->cache_stamp;
     }
     return cell->color;
 }
@@ -306,11 +307,21 @@ static void cache_move_to_row(render_ctx *ctx, int y)
     int cells = ctx->cells;
     ctx->top_fresh = 0;
     ctx->top_count = 0;
+    /* Stamps only grow, so no sample of another row has the next one;
+     * after 2^32 - 1 rows they start again from a cleared cache. */
+    unsigned old = ctx->cache_stamp, next = old == UINT_MAX ? 1 : old + 1;
     if (ctx->cache_row == y - 1 && y > 0) {
+        long x;
         memmove(ctx->cache, ctx->cache + (size_t)cells * ctx->cache_columns, line);
-        memset(ctx->cache + ctx->cache_columns, 0, line * (size_t)cells);
+        if (next == 1) /* starting again: the lines below are cleared */
+            memset(ctx->cache + ctx->cache_columns, 0, line * (size_t)cells);
+        for (x = 0; x < ctx->cache_columns; x++) /* the line carried over keeps what was traced on it */
+            ctx->cache[x].stamp = ctx->cache[x].stamp == old ? next : next == 1 ? 0 : ctx->cache[x].stamp;
+        ctx->cache_stamp = next;
     } else if (ctx->cache_row != y) {
-        memset(ctx->cache, 0, line * ((size_t)cells + 1));
+        if (next == 1)
+            memset(ctx->cache, 0, line * ((size_t)cells + 1));
+        ctx->cache_stamp = next;
         ctx->top_fresh = ctx->record_top;
     }
     ctx->cache_row = y;
@@ -341,7 +352,7 @@ void render_row_bottom_traced(const render_ctx *ctx, unsigned char *traced)
     const aa_sample *line = ctx->cache + (size_t)ctx->cells * ctx->cache_columns;
     long x;
     for (x = 0; ctx->cells && x < ctx->cache_columns; x++)
-        traced[x] = line[x].done ? 1 : 0;
+        traced[x] = line[x].stamp == ctx->cache_stamp ? 1 : 0;
 }
 
 void render_shared_line_counts(const render_line_sample *top, long count, const unsigned char *traced_above,

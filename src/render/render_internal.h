@@ -31,7 +31,7 @@ typedef struct pending_ray {
 /* One grid point of the anti-aliasing sample cache. */
 typedef struct aa_sample {
     rgb color;
-    int done;
+    unsigned stamp; /* traced for the row whose stamp this is (render_ctx.cache_stamp) */
 } aa_sample;
 
 struct render_ctx {
@@ -51,6 +51,10 @@ struct render_ctx {
     aa_sample *cache;
     long cache_columns;
     int cache_row; /* the picture row the cache holds, -1 none */
+    /* The samples of the row the cache holds are those with this stamp: a
+     * new row takes the next one instead of clearing the cache (never 0,
+     * the stamp of a sample never traced). */
+    unsigned cache_stamp;
 
     /* Rows rendered apart (render_row_top_samples): the top-line samples
      * this row traced itself, when it traced that line afresh. */

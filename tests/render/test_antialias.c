@@ -1,5 +1,6 @@
 /* Adaptive anti-aliasing (4.12.6-4.12.8): ray counts of the subdivision,
  * the caps, jitter positions and determinism of rows. */
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -185,6 +186,52 @@ START_TEST(rows_do_not_depend_on_earlier_rows)
 }
 END_TEST
 
+/* The grid cache tells the samples of the current row by a stamp, not by
+ * clearing: a picture whose stamps run out and start again mid-way (preset
+ * near the last one) is the same bytes from the same number of rays; so is
+ * one rendered in a different order of rows (no sample of another row is
+ * taken for this one's). */
+START_TEST(cache_stamps_start_again)
+{
+    static const int order[] = {5, 6, 7, 2, 3, 4, 0, 1};
+    /* the wall in the lower half only: the rows of the upper half are flat
+     * (their finer grid points are never traced), those below subdivide */
+    static const char corner_scene[] =
+        "Box: corners -100 10 -100 -1.6 10.0001 0 texture: color 1 1 1 ambient 1 diffuse 0 phong 0 :end :end "
+        "Light: location 0 0 0 :end Camera: location 0 0 0 viewpoint 0 1 0 :end";
+    rig plain = rig_open(corner_scene, 8, 8, 3, 0.1, 0.5);
+    rig wrapping = rig_open(corner_scene, 8, 8, 3, 0.1, 0.5);
+    rig shuffled = rig_open(corner_scene, 8, 8, 3, 0.1, 0.5);
+    unsigned char *want, *got, other[8 * 8 * 3];
+    render_stats a, b;
+    rl_error err;
+    int i;
+    /* stale samples stamped as row 4 will be after the new start (rows 0
+     * to 2 take the last three stamps, row 3 the first): they must not be
+     * taken for its */
+    for (i = 0; i < (int)(wrapping.ctx->cache_columns * (wrapping.ctx->cells + 1)); i++) {
+        wrapping.ctx->cache[i].stamp = 2;
+        wrapping.ctx->cache[i].color = rgb_make(1e9, -1e9, 1e9);
+    }
+    wrapping.ctx->cache_stamp = UINT_MAX - 3;
+    want = render_all(&plain);
+    got = render_all(&wrapping);
+    ck_assert_uint_lt(wrapping.ctx->cache_stamp, 8u); /* it started again */
+    ck_assert_int_eq(memcmp(want, got, sizeof other), 0);
+    render_ctx_stats(plain.ctx, &a);
+    render_ctx_stats(wrapping.ctx, &b);
+    ck_assert_uint_eq(a.camera_rays, b.camera_rays);
+    for (i = 0; i < 8; i++)
+        ck_assert_int_eq(render_row(shuffled.ctx, order[i], other + 24 * order[i], &err), 0);
+    ck_assert_int_eq(memcmp(want, other, sizeof other), 0);
+    free(want);
+    free(got);
+    rig_close(&plain);
+    rig_close(&wrapping);
+    rig_close(&shuffled);
+}
+END_TEST
+
 START_TEST(corner_difference_sums_channels)
 {
     rgb c[4];
@@ -279,6 +326,7 @@ Suite *suite_antialias(void)
     tcase_add_test(tc, jitter_stays_within_its_square);
     tcase_add_test(tc, rows_do_not_depend_on_earlier_rows);
     tcase_add_test(tc, corner_difference_sums_channels);
+    tcase_add_test(tc, cache_stamps_start_again);
     tcase_add_test(tc, srgb_threshold_sees_dark_edges);
     tcase_add_test(tc, srgb_threshold_ignores_bright_steps);
     suite_add_tcase(s, tc);
