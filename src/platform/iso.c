@@ -18,6 +18,8 @@ const char *platform_name(void) { return "iso"; }
  * progress line. */
 double platform_seconds(void) { return platform_cpu_seconds(); }
 
+void platform_tune_memory(void) {} /* ISO C has no say in how malloc keeps memory */
+
 /* C99's only processor clock; where clock_t is a 32-bit count of
  * microseconds it wraps after 72 minutes. */
 double platform_cpu_seconds(void)

@@ -19,6 +19,13 @@ double platform_seconds(void);
 /* Processor seconds used by the program so far. */
 double platform_cpu_seconds(void);
 
+/* Called once at the start of the program: keeps large blocks that are
+ * freed for the allocations after them, instead of giving their pages back
+ * to the system to be faulted in again (with glibc: mallopt; elsewhere
+ * nothing). A scene's text, freed after parsing, then holds its hierarchy
+ * (docs/performance.md, "Page faults"). */
+void platform_tune_memory(void);
+
 /* 1 when standard error is a terminal (the progress line and the key
  * wait of 3.2 only make sense there); the ISO fallback says 0. */
 int platform_stderr_is_terminal(void);

@@ -7,6 +7,9 @@
 
 #include "platform/platform.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h> /* mallopt */
+#endif
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -24,6 +27,17 @@
 #include "raylab/options.h"
 
 const char *platform_name(void) { return "posix"; }
+
+void platform_tune_memory(void)
+{
+#if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
+    /* Blocks of up to 1 GiB from the heap rather than from their own
+     * mappings (which free unmaps), and the heap not trimmed below 1 GiB
+     * of free space: a render keeps its peak memory until it ends. */
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
 
 double platform_seconds(void)
 {

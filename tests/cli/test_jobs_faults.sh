@@ -68,11 +68,18 @@ done
 
 # Worker 2 killed by the parent (SIGKILL, as an out-of-memory killer would)
 # after 2 rows from it: it may have finished its block by then or not;
-# either way the same bytes.
+# either way the same bytes. Whether its end is told depends on timing:
+# when the parent reads it, the other workers may have been dealt every
+# row left, and then nothing is lost and nothing is said; when it is told,
+# it is the kill.
 rm -f got.tga
 # shellcheck disable=SC2086
 expect_status 0 env RAYLAB_TEST_KILL_WORKER=2:2 "$RAYLAB" -i"$scene" -ogot.tga $flags -j3 --stats=got.json
-expect_stderr "warning: worker process 2 was killed by signal 9"
+expect_stderr "test hook RAYLAB_TEST_KILL_WORKER: worker 2, after 2 rows"
+if grep -q "worker process 2" "$work/err"; then
+  expect_stderr "warning: worker process 2 was killed by signal 9"
+fi
+[ "$(grep -c "worker process" "$work/err")" -le 1 ] || fail "worker killed: more than one worker's end told: $(cat "$work/err")"
 cmp -s got.tga want.tga || fail "worker killed: the file differs from -j1's"
 counts got.json >got.txt
 cmp -s want.txt got.txt || fail "worker killed: the counts differ from -j1's"
