@@ -65,15 +65,17 @@ typedef struct cell_range {
     int i0, i1, j0, j1;
 } cell_range;
 
-static int cell_of(double u, int resolution)
+/* The cell of position x = (u + 1) R / 2 along a face's edge. */
+static int cell_at(double x, int resolution)
 {
-    double x = (u + 1.0) * 0.5 * resolution;
     if (!(x > 0.0))
         return 0;
     if (x >= resolution)
         return resolution - 1;
     return (int)x;
 }
+
+static int cell_of(double u, int resolution) { return cell_at((u + 1.0) * 0.5 * resolution, resolution); }
 
 /* The box relative to the light, widened by `widening` (the disc's radius
  * and the margin); near the light when that comes within the margin. */
@@ -324,7 +326,7 @@ void light_buffer_free(light_buffer *lb)
 /* The cell of direction w from the light. */
 static const uint32_t *items_in_direction(const light_buffer *lb, vec3 w, uint32_t *count)
 {
-    double x = fabs(w.x), y = fabs(w.y), z = fabs(w.z), along, u, v;
+    double x = fabs(w.x), y = fabs(w.y), z = fabs(w.z), along, u, v, half, step;
     int face;
     size_t k;
     if (x >= y && x >= z) {
@@ -334,11 +336,17 @@ static const uint32_t *items_in_direction(const light_buffer *lb, vec3 w, uint32
     } else {
         face = 4 + (w.z < 0.0), along = z, u = w.x, v = w.y;
     }
-    u /= along;
-    v /= along;
-    if (!(along > 0.0) || isnan(u) || isnan(v))
+    if (!(along > 0.0))
         return NULL; /* the origin is the light, or not a number */
-    k = cell_index(face, cell_of(u, lb->resolution), cell_of(v, lb->resolution), lb->resolution);
+    /* cell_of's (u / along + 1) R / 2 with one division: a few ulps of R
+     * apart, far inside the cells' widening of 1e-9 */
+    half = 0.5 * lb->resolution;
+    step = half / along;
+    u = u * step + half;
+    v = v * step + half;
+    if (isnan(u) || isnan(v))
+        return NULL;
+    k = cell_index(face, cell_at(u, lb->resolution), cell_at(v, lb->resolution), lb->resolution);
     *count = lb->starts[k + 1] - lb->starts[k];
     return lb->items + lb->starts[k];
 }
