@@ -240,9 +240,12 @@ static double scene_scale(vec3 light, const bbox *boxes, int count)
     return isfinite(scale) ? scale : 0.0;
 }
 
+/* Twice the square root of the objects, within the bounds: finer cells
+ * take fewer instructions a ray but touch more memory, and past about 300
+ * objects cost more CPU time than they save (docs/performance.md). */
 static int first_resolution(int count)
 {
-    double r = 4.0 * ceil(sqrt((double)count));
+    double r = 2.0 * ceil(sqrt((double)count));
     return r > MAX_RESOLUTION ? MAX_RESOLUTION : r < MIN_RESOLUTION ? MIN_RESOLUTION : (int)r;
 }
 
