@@ -43,7 +43,7 @@ typedef struct world_entry {
     int rank;
     unsigned char shadow; /* a shadow_kind */
     unsigned char test;   /* an entry_test */
-    unsigned char alone;  /* a plain sphere no other bounded box comes near: scene_intersect_near */
+    unsigned char alone;  /* a plain sphere no other bounded object comes near: scene_intersect_near */
     vec3 vector;
     double scalar;
 } world_entry;
@@ -68,7 +68,7 @@ struct scene_geometry {
      * of a cell that costs more than a box test is tested only when the
      * ray meets its box (as the hierarchy's leaves are). */
     bvh_node *bounded_boxes; /* (only their bounds are used) */
-    double box_scale;        /* their largest coordinate */
+    double box_scale;        /* their largest coordinate (keep_boxes) */
     /* The buffer of the camera's location, where every camera ray starts:
      * its cells list what a ray in each direction may meet. */
     light_buffer *eye_buffer;
@@ -422,7 +422,6 @@ static int comes_near(const scene_geometry *g, const bbox *boxes, int j, vec3 c,
 static int mark_alone_spheres(const scene *s, scene_geometry *g, const bbox *boxes)
 {
     long budget = 1L << 22;
-    double scale = 0.0;
     int i, j;
     g->bounded_of_rank = rl_malloc_array((size_t)(s->object_count > 0 ? s->object_count : 1), sizeof *g->bounded_of_rank);
     if (!g->bounded_of_rank)
@@ -430,11 +429,9 @@ static int mark_alone_spheres(const scene *s, scene_geometry *g, const bbox *box
     g->rank_count = s->object_count;
     for (i = 0; i < s->object_count; i++)
         g->bounded_of_rank[i] = -1;
-    for (i = 0; i < g->bounded_count; i++) {
+    for (i = 0; i < g->bounded_count; i++)
         g->bounded_of_rank[g->bounded[i].rank] = i;
-        scale = fp_max(scale, fp_max(vec3_max_abs(boxes[i].lo), vec3_max_abs(boxes[i].hi)));
-    }
-    g->alone_margin = 1e-9 * scale;
+    g->alone_margin = 1e-9 * g->box_scale; /* (keep_boxes has run: build_buffers) */
     for (i = 0; i < g->bounded_count && budget >= g->bounded_count; i++) {
         world_entry *e = &g->bounded[i];
         double reach = e->scalar + 2.0 * g->alone_margin;
