@@ -348,7 +348,7 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
     geom_ctx ctx;
     draw d = {41 + (uint64_t)_i, 0};
     rl_error err;
-    int i, j, points = (int)test_trials(2000, 100), black = 0, tinted = 0, clear = 0, selective = 0;
+    int i, j, points = (int)test_trials(2000, 400), black = 0, tinted = 0, clear = 0, selective = 0;
     int clear_shafts = 0;
     ck_assert_ptr_nonnull(opaque);
     ck_assert_ptr_nonnull(glass);
@@ -364,7 +364,7 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
                        opaque, i + 1);
     }
     add_object(s, sphere_new(vec3_make(0, 0, 0), k), opaque, 201); /* holds the third light */
-    add_object(s, sphere_new(vec3_scale(vec3_make(0, 0, 8), k), 3.0 * k), glass, 202);
+    add_object(s, sphere_new(vec3_scale(vec3_make(0, 0, 8), k), 4.5 * k), glass, 202);
     /* planes: a floor below everything, a tilted one through the objects,
      * and one through the second light */
     add_object(s, plane_new(vec3_make(0, 0, 1), -13 * k), opaque, 204);
