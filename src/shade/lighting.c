@@ -11,8 +11,8 @@ double lambert_term(vec3 normal, vec3 to_light)
     return c > 0.0 ? c : 0.0;
 }
 
-/* c^n for the highlight, 0 < c <= 1: for a whole n up to 4096 (every
- * phongsize the documentation shows) by repeated squaring, a dozen
+/* c^n for the highlight, 0 < c <= 1: for a whole n up to 4096 (4.4.8's
+ * typical 1 to 100 and the default 10, and far beyond) by repeated squaring, a dozen
  * multiplications instead of pow's hundred-odd instructions, with a
  * relative error under n ulps (each squaring doubles the error before it:
  * (n - 1) u to first order; docs/shading.md, "The highlight's power");
