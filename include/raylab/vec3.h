@@ -3,6 +3,7 @@
 #ifndef RAYLAB_VEC3_H
 #define RAYLAB_VEC3_H
 
+#include <float.h>
 #include <math.h>
 
 #define RL_PI 3.14159265358979323846
@@ -55,6 +56,12 @@ static inline vec3 vec3_normalize(vec3 a)
     double m = vec3_max_abs(a);
     if (m == 0.0 || !isfinite(m))
         return m == 0.0 ? a : vec3_make(0.0, 0.0, 0.0);
+    if (m < DBL_MIN) {
+        /* a subnormal largest component: 1 / m may overflow to infinity
+         * (and 0 * infinity is NaN). Scaling by 2^600 is exact. */
+        a = vec3_scale(a, 0x1p600);
+        m *= 0x1p600;
+    }
     a = vec3_scale(a, 1.0 / m);
     return vec3_scale(a, 1.0 / sqrt(vec3_dot(a, a)));
 }

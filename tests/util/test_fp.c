@@ -80,6 +80,26 @@ START_TEST(test_steps_by_one_ulp)
 }
 END_TEST
 
+/* vec3_normalize of vectors whose largest component is subnormal (a
+ * triangle's normal from corners a few ulps apart near 0): a unit vector,
+ * not NaN; 4.9e-324 is the smallest subnormal. Normal-range vectors keep
+ * their bits (unit.shape and the golden images). */
+START_TEST(test_normalize_subnormal_vectors)
+{
+    static const double cases[][3] = {{1e-310, 0, 0}, {4e-320, -4e-320, 0}, {4.9e-324, 0, 0},
+                                      {0, 3e-315, 4e-315}, {2e-308, 1e-309, -1e-309}};
+    int i;
+    for (i = 0; i < 5; i++) {
+        vec3 u = vec3_normalize(vec3_make(cases[i][0], cases[i][1], cases[i][2]));
+        ck_assert_msg(fabs(vec3_length(u) - 1.0) < 4e-16, "case %d: |u| = %.17g", i, vec3_length(u));
+    }
+    {
+        vec3 u = vec3_normalize(vec3_make(0, 3e-315, 4e-315));
+        ck_assert_msg(fabs(u.y - 0.6) < 1e-6 && fabs(u.z - 0.8) < 1e-6 && u.x == 0.0, "(%g %g %g)", u.x, u.y, u.z);
+    }
+}
+END_TEST
+
 START_TEST(test_min_and_max)
 {
     ck_assert(fp_min(1.0, 2.0) == 1.0 && fp_min(2.0, 1.0) == 1.0);
@@ -97,6 +117,7 @@ Suite *suite_fp(void)
     tcase_add_test(tc, test_steps_at_random_bit_patterns);
     tcase_add_test(tc, test_steps_by_one_ulp);
     tcase_add_test(tc, test_min_and_max);
+    tcase_add_test(tc, test_normalize_subnormal_vectors);
     suite_add_tcase(s, tc);
     return s;
 }
