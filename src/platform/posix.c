@@ -14,9 +14,11 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <stdint.h> /* uintptr_t */
 #include <stdlib.h>
 #include <string.h>
 #include <sys/ioctl.h> /* TIOCGWINSZ: not POSIX, but on every system with terminals */
+#include <sys/mman.h> /* madvise */
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
@@ -28,6 +30,48 @@
 
 const char *platform_name(void) { return "posix"; }
 
+#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE) && defined(M_TOP_PAD)
+/* The heap's first HEAP_HUGE_RESERVE bytes are reserved at once and
+ * advised for transparent huge pages (docs/portability.md, "The
+ * allocator"): one fault then maps 2 MiB, not 4 KiB. The reservation is
+ * address space only; a page is still mapped when first touched. The
+ * heap's start below its first 2 MiB boundary is taken by one block that
+ * is never touched, so that the scene's memory begins on the boundary. */
+enum { HEAP_HUGE_RESERVE = 64 << 20, HUGE_PAGE_BYTES = 2 << 20, HEAP_PROBE_BYTES = 1 << 20 };
+
+static uintptr_t round_to_huge_page(uintptr_t address, int up)
+{
+    uintptr_t mask = (uintptr_t)HUGE_PAGE_BYTES - 1;
+    return up ? (address + mask) & ~mask : address & ~mask;
+}
+
+/* The untouched block below the boundary, kept for the process's life
+ * (a static, so that leak checkers see it reachable). */
+static void *heap_head;
+
+static void advise_huge_heap(void)
+{
+    uintptr_t before = (uintptr_t)sbrk(0), top, begin, end;
+    void *volatile probe; /* volatile: the pair below must not be optimised away */
+    if (sizeof(void *) < 8 || before == (uintptr_t)-1)
+        return; /* a 32-bit address space is too small to reserve in */
+    mallopt(M_TOP_PAD, HEAP_HUGE_RESERVE);
+    probe = malloc(HEAP_PROBE_BYTES); /* more than the heap's first top, so that it grows */
+    top = (uintptr_t)probe;
+    free(probe);
+    end = (uintptr_t)sbrk(0);
+    if (probe == NULL || end == (uintptr_t)-1 || end <= before || top > end
+        || end - top > (uintptr_t)HEAP_HUGE_RESERVE + 2 * HEAP_PROBE_BYTES)
+        return; /* malloc does not take its memory from this heap (a sanitizer's allocator) */
+    begin = round_to_huge_page(top, 1);
+    end = round_to_huge_page(end, 0);
+    if (end <= begin || madvise((void *)begin, end - begin, MADV_HUGEPAGE) != 0)
+        return; /* a hint: without it, only speed is lost */
+    if (begin > top)
+        heap_head = malloc(begin - top);
+}
+#endif
+
 void platform_tune_memory(void)
 {
 #if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
@@ -36,6 +80,9 @@ void platform_tune_memory(void)
      * of free space: a render keeps its peak memory until it ends. */
     mallopt(M_MMAP_THRESHOLD, 1 << 30);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE) && defined(M_TOP_PAD)
+    advise_huge_heap();
 #endif
 }
 
