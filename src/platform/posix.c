@@ -30,14 +30,17 @@
 
 const char *platform_name(void) { return "posix"; }
 
-#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE) && defined(M_TOP_PAD)
-/* The heap's first HEAP_HUGE_RESERVE bytes are reserved at once and
- * advised for transparent huge pages (docs/portability.md, "The
- * allocator"): one fault then maps 2 MiB, not 4 KiB. The reservation is
- * address space only; a page is still mapped when first touched. The
- * heap's start below its first 2 MiB boundary is taken by one block that
- * is never touched, so that the scene's memory begins on the boundary. */
-enum { HEAP_HUGE_RESERVE = 64 << 20, HUGE_PAGE_BYTES = 2 << 20, HEAP_PROBE_BYTES = 1 << 20 };
+#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE)
+/* The heap's first HEAP_HUGE_RESERVE bytes are reserved at once (one
+ * block of that size, freed) and advised for transparent huge pages
+ * (docs/portability.md, "The allocator"): one fault then maps 2 MiB, not
+ * 4 KiB. The reservation is address space only; a page is still mapped
+ * when first touched. No page of the advised range may be touched before
+ * the advice (the kernel maps a huge page only where no small one is), so
+ * it ends below the header malloc writes after the block. The heap's
+ * start below its first 2 MiB boundary is taken by one block that is
+ * never touched, so that the scene's memory begins on the boundary. */
+enum { HEAP_HUGE_RESERVE = 64 << 20, HUGE_PAGE_BYTES = 2 << 20 };
 
 static uintptr_t round_to_huge_page(uintptr_t address, int up)
 {
@@ -55,16 +58,14 @@ static void advise_huge_heap(void)
     void *volatile probe; /* volatile: the pair below must not be optimised away */
     if (sizeof(void *) < 8 || before == (uintptr_t)-1)
         return; /* a 32-bit address space is too small to reserve in */
-    mallopt(M_TOP_PAD, HEAP_HUGE_RESERVE);
-    probe = malloc(HEAP_PROBE_BYTES); /* more than the heap's first top, so that it grows */
+    probe = malloc(HEAP_HUGE_RESERVE);
     top = (uintptr_t)probe;
     free(probe);
     end = (uintptr_t)sbrk(0);
-    if (probe == NULL || end == (uintptr_t)-1 || end <= before || top > end
-        || end - top > (uintptr_t)HEAP_HUGE_RESERVE + 2 * HEAP_PROBE_BYTES)
+    if (probe == NULL || end == (uintptr_t)-1 || end <= before || top > end || end - top < HEAP_HUGE_RESERVE)
         return; /* malloc does not take its memory from this heap (a sanitizer's allocator) */
     begin = round_to_huge_page(top, 1);
-    end = round_to_huge_page(end, 0);
+    end = round_to_huge_page(top + HEAP_HUGE_RESERVE, 0); /* below the header after the block */
     if (end <= begin || madvise((void *)begin, end - begin, MADV_HUGEPAGE) != 0)
         return; /* a hint: without it, only speed is lost */
     if (begin > top)
@@ -81,7 +82,7 @@ void platform_tune_memory(void)
     mallopt(M_MMAP_THRESHOLD, 1 << 30);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
-#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE) && defined(M_TOP_PAD)
+#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE)
     advise_huge_heap();
 #endif
 }
