@@ -1,10 +1,13 @@
 /* The light buffer of a point light (light_buffer.h; docs/geometry.md,
  * "Shadow rays: the light buffer").
  *
- * Directions from the light are cut into the six faces of a cube, each
- * face into resolution x resolution cells: a direction w belongs to the
- * face of its largest component (axis a, its sign s) at u = w[b] / |w[a]|,
- * v = w[c] / |w[a]| (b, c the next axes), both in [-1, 1].
+ * Directions from the light are cut into the six faces of a cube: a
+ * direction w belongs to the face of its largest component (axis a, its
+ * sign s) at u = w[b] / |w[a]|, v = w[c] / |w[a]| (b, c the next axes),
+ * both in [-1, 1]. Of each face only the window [u_lo, u_hi] x [v_lo,
+ * v_hi] where some box is seen is cut into resolution x resolution cells;
+ * a direction outside it meets no box, and a face where none is seen has
+ * no cells.
  *
  * Why a cell holds everything a shadow ray can meet. A ray from origin o to
  * the light L is cast as the double ray o + t d, t in [0, |L - o|]; the
@@ -27,6 +30,7 @@
  * and one that comes within 2 m of the light covers every cell. */
 #include "geom/light_buffer.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -46,11 +50,21 @@
 #define ENTRIES_PER_ITEM 32
 #define ENTRIES_PER_CELL 4
 
+/* The part of a face where boxes are seen: cell column x = (u - u_lo) *
+ * u_scale, x in [0, R), and the rows alike in v. */
+typedef struct face_window {
+    double u_lo, v_lo, u_span, v_span; /* the spans at least 2e-9: the ratios' widening */
+    double u_scale, v_scale;           /* R / span */
+    double u_offset, v_offset;         /* -u_lo u_scale, -v_lo v_scale */
+    long first;                        /* the face's first cell, or -1 when no box is seen in it */
+} face_window;
+
 struct light_buffer {
     vec3 light;
     int resolution;
     double reach;     /* the longest ray answered */
-    uint32_t *starts; /* FACES R^2 + 1: cell k holds items[starts[k] .. starts[k + 1]) */
+    face_window windows[FACES];
+    uint32_t *starts; /* (faces with a window) R^2 + 1: cell k holds items[starts[k] .. starts[k + 1]) */
     uint32_t *items;
 };
 
@@ -75,7 +89,10 @@ static int cell_at(double x, int resolution)
     return (int)x;
 }
 
-static int cell_of(double u, int resolution) { return cell_at((u + 1.0) * 0.5 * resolution, resolution); }
+/* The ratios u0..u1, v0..v1 (widened) in which one box is seen on one face. */
+typedef struct ratio_box {
+    double u0, u1, v0, v1;
+} ratio_box;
 
 /* The box relative to the light, widened by `widening` (the disc's radius
  * and the margin); near the light when that comes within the margin. */
@@ -104,9 +121,9 @@ static void ratio_range(double b0, double b1, double a0, double a1, double *low,
     *high = (r > t ? r : t) + CELL_WIDENING;
 }
 
-/* Which cells of face f (axis f / 2, negative when f is odd) the box may be
- * seen in; 0 when none. */
-static int face_range(const relative_box *box, int face, int resolution, cell_range *out)
+/* Where on face f (axis f / 2, negative when f is odd) the box may be
+ * seen, within [-1, 1] x [-1, 1]; 0 when nowhere. */
+static int face_ratios(const relative_box *box, int face, ratio_box *out)
 {
     static const unsigned char next_axes[3][2] = {{1, 2}, {2, 0}, {0, 1}};
     unsigned a = (unsigned)face >> 1, negative = (unsigned)face & 1u, b = next_axes[a][0], c = next_axes[a][1];
@@ -115,8 +132,8 @@ static int face_range(const relative_box *box, int face, int resolution, cell_ra
     if (box->near_light || !(a0 > 0.0)) {
         if (!box->near_light && !(a1 > 0.0))
             return 0; /* wholly on the other side of the light */
-        out->i0 = out->j0 = 0;
-        out->i1 = out->j1 = resolution - 1;
+        out->u0 = out->v0 = -1.0;
+        out->u1 = out->v1 = 1.0;
         return 1;
     }
     ratio_range(box->lo[b], box->hi[b], a0, a1, &u0, &u1);
@@ -125,57 +142,126 @@ static int face_range(const relative_box *box, int face, int resolution, cell_ra
     ratio_range(box->lo[c], box->hi[c], a0, a1, &v0, &v1);
     if (v1 < -1.0 || v0 > 1.0)
         return 0;
-    out->i0 = cell_of(u0, resolution);
-    out->i1 = cell_of(u1, resolution);
-    out->j0 = cell_of(v0, resolution);
-    out->j1 = cell_of(v1, resolution);
+    out->u0 = fp_max(u0, -1.0), out->u1 = fp_min(u1, 1.0);
+    out->v0 = fp_max(v0, -1.0), out->v1 = fp_min(v1, 1.0);
     return 1;
 }
 
-static size_t cell_index(int face, int i, int j, int resolution)
-{
-    return ((size_t)face * (size_t)resolution + (size_t)j) * (size_t)resolution + (size_t)i;
-}
-
-/* The cells of every item, found once for the count and the fill: item n
- * covers the ranges first[n] .. first[n + 1] - 1 (at most FACES). A range
- * fits in bytes, the resolution being at most 256. */
+/* Where every item is seen, found once (its ratios on each face where it
+ * is seen), and its cells at the resolution being tried, kept for the
+ * count and the fill: item n covers the ranges first[n] .. first[n + 1] - 1
+ * (at most FACES). A range fits in bytes, the resolution being at most
+ * 256. */
 #if MAX_RESOLUTION > 256
 #error "an item's cells are kept in bytes: at most 256 a face edge"
 #endif
 typedef struct item_cells {
+    ratio_box seen;
     unsigned char face, i0, i1, j0, j1;
 } item_cells;
 
 typedef struct cell_lists {
-    item_cells *ranges; /* FACES count */
+    item_cells *ranges; /* grown as items are seen: most are seen in one face */
+    int capacity;       /* of ranges */
     size_t *first;      /* count + 1 */
 } cell_lists;
 
-/* Finds the items' cells at this resolution and returns the entries the
- * lists would hold; stops past limit (the lists are then incomplete). */
-static size_t find_cells(const relative_box *boxes, const unsigned char *casts, int count, int resolution,
-                         size_t limit, cell_lists *cells)
+/* Where each item is seen, and the windows: each face's ratios of every
+ * box seen in it, united. 0, or -1 when memory runs out. */
+static int find_windows(light_buffer *lb, const relative_box *boxes, const unsigned char *casts, int count,
+                        cell_lists *cells)
 {
-    size_t total = 0, used = 0;
+    ratio_box seen[FACES];
+    size_t used = 0;
     int n, face;
-    for (n = 0; n < count && total <= limit; n++) {
+    for (face = 0; face < FACES; face++) {
+        seen[face].u0 = seen[face].v0 = INFINITY;
+        seen[face].u1 = seen[face].v1 = -INFINITY;
+    }
+    for (n = 0; n < count; n++) {
         cells->first[n] = used;
-        if (!casts[n])
-            continue;
-        for (face = 0; face < FACES; face++) {
-            cell_range r;
-            item_cells *c = &cells->ranges[used];
-            if (!face_range(&boxes[n], face, resolution, &r))
+        for (face = 0; face < FACES && casts[n]; face++) {
+            item_cells *c;
+            const ratio_box *r;
+            if (used + 1 > (size_t)cells->capacity) {
+                item_cells *grown = used + 1 > (size_t)INT_MAX ? NULL
+                                    : rl_grow_array(cells->ranges, &cells->capacity, (int)used + 1, sizeof *grown);
+                if (!grown)
+                    return -1;
+                cells->ranges = grown;
+            }
+            c = &cells->ranges[used];
+            r = &c->seen;
+            if (!face_ratios(&boxes[n], face, &c->seen))
                 continue;
-            total += (size_t)(r.i1 - r.i0 + 1) * (size_t)(r.j1 - r.j0 + 1);
             c->face = (unsigned char)face;
-            c->i0 = (unsigned char)r.i0, c->i1 = (unsigned char)r.i1;
-            c->j0 = (unsigned char)r.j0, c->j1 = (unsigned char)r.j1;
             used++;
+            seen[face].u0 = fp_min(seen[face].u0, r->u0), seen[face].u1 = fp_max(seen[face].u1, r->u1);
+            seen[face].v0 = fp_min(seen[face].v0, r->v0), seen[face].v1 = fp_max(seen[face].v1, r->v1);
         }
     }
-    cells->first[n] = used;
+    cells->first[count] = used;
+    for (face = 0; face < FACES; face++) {
+        face_window *w = &lb->windows[face];
+        int seen_here = seen[face].u0 <= seen[face].u1;
+        w->first = seen_here ? 0 : -1;
+        w->u_lo = seen_here ? seen[face].u0 : 0.0;
+        w->v_lo = seen_here ? seen[face].v0 : 0.0;
+        w->u_span = seen_here ? seen[face].u1 - seen[face].u0 : 0.0;
+        w->v_span = seen_here ? seen[face].v1 - seen[face].v0 : 0.0;
+    }
+    return 0;
+}
+
+/* The windows' cells at this resolution: the first cell of each face that
+ * has a window, and the scales to cells. Returns the number of cells. */
+static size_t place_windows(light_buffer *lb, int resolution)
+{
+    size_t cells = 0;
+    int face;
+    lb->resolution = resolution;
+    for (face = 0; face < FACES; face++) {
+        face_window *w = &lb->windows[face];
+        if (w->first < 0)
+            continue;
+        w->first = (long)cells;
+        w->u_scale = resolution / w->u_span;
+        w->v_scale = resolution / w->v_span;
+        w->u_offset = -w->u_lo * w->u_scale;
+        w->v_offset = -w->v_lo * w->v_scale;
+        cells += (size_t)resolution * (size_t)resolution;
+    }
+    return cells;
+}
+
+/* The cells of one box on one face. */
+static cell_range cells_of(const face_window *w, const ratio_box *r, int resolution)
+{
+    cell_range c;
+    c.i0 = cell_at((r->u0 - w->u_lo) * w->u_scale, resolution);
+    c.i1 = cell_at((r->u1 - w->u_lo) * w->u_scale, resolution);
+    c.j0 = cell_at((r->v0 - w->v_lo) * w->v_scale, resolution);
+    c.j1 = cell_at((r->v1 - w->v_lo) * w->v_scale, resolution);
+    return c;
+}
+
+static size_t cell_index(const light_buffer *lb, int face, int i, int j)
+{
+    return (size_t)lb->windows[face].first + (size_t)j * (size_t)lb->resolution + (size_t)i;
+}
+
+/* Finds the items' cells at this resolution and returns the entries the
+ * lists would hold; stops past limit (the cells are then incomplete). */
+static size_t find_cells(const light_buffer *lb, int count, size_t limit, cell_lists *cells)
+{
+    size_t total = 0, used, end = cells->first[count];
+    for (used = 0; used < end && total <= limit; used++) {
+        item_cells *c = &cells->ranges[used];
+        cell_range r = cells_of(&lb->windows[c->face], &c->seen, lb->resolution);
+        total += (size_t)(r.i1 - r.i0 + 1) * (size_t)(r.j1 - r.j0 + 1);
+        c->i0 = (unsigned char)r.i0, c->i1 = (unsigned char)r.i1;
+        c->j0 = (unsigned char)r.j0, c->j1 = (unsigned char)r.j1;
+    }
     return total;
 }
 
@@ -195,9 +281,10 @@ static void place_items(light_buffer *lb, const cell_lists *cells, int count, co
         for (c = cells->first[n]; c < cells->first[n + 1]; c++) {
             const item_cells *r = &cells->ranges[c];
             for (j = r->j0; j <= r->j1; j++) {
-                uint32_t *row = lb->starts + cell_index(r->face, 0, j, resolution);
+                size_t first = cell_index(lb, r->face, 0, j);
+                uint32_t *row = lb->starts + first;
                 if (touched) {
-                    touched[(size_t)r->face * (size_t)resolution + (size_t)j] = 1;
+                    touched[first / (size_t)resolution] = 1;
                     for (i = r->i0; i <= r->i1; i++)
                         row[i]++;
                 } else {
@@ -212,9 +299,9 @@ static void place_items(light_buffer *lb, const cell_lists *cells, int count, co
 /* starts[k] += starts[k - 1] over the cells: the one pass over all of
  * them, where most rows hold nothing (each of their cells ends where the
  * rows before end). */
-static void sum_starts(uint32_t *starts, const unsigned char *touched, int resolution)
+static void sum_starts(uint32_t *starts, const unsigned char *touched, size_t cells, int resolution)
 {
-    size_t rows = (size_t)FACES * (size_t)resolution, row, k, width = (size_t)resolution;
+    size_t width = (size_t)resolution, rows = cells / width, row, k;
     uint32_t sum = 0;
     for (row = 0; row < rows; row++) {
         uint32_t *cell = starts + row * width;
@@ -255,27 +342,27 @@ static int fill_cells(light_buffer *lb, const relative_box *boxes, const unsigne
     size_t cells, total, limit = (size_t)ENTRIES_PER_ITEM * (size_t)count;
     cell_lists lists;
     unsigned char *touched = NULL;
-    int status = -1;
-    lists.ranges = rl_malloc_array((size_t)count, FACES * sizeof *lists.ranges);
+    int status = -1, resolution;
+    lists.ranges = NULL;
+    lists.capacity = 0;
     lists.first = rl_malloc_array((size_t)count + 1, sizeof *lists.first);
-    if (!lists.ranges || !lists.first)
+    if (!lists.first || find_windows(lb, boxes, casts, count, &lists) != 0)
         goto done;
-    for (;;) {
-        cells = (size_t)FACES * (size_t)lb->resolution * (size_t)lb->resolution;
-        total = find_cells(boxes, casts, count, lb->resolution, limit + ENTRIES_PER_CELL * cells, &lists);
-        if (total <= limit + ENTRIES_PER_CELL * cells || lb->resolution == 1)
+    for (resolution = first_resolution(count);; resolution /= 2) {
+        cells = place_windows(lb, resolution);
+        total = find_cells(lb, count, limit + ENTRIES_PER_CELL * cells, &lists);
+        if (total <= limit + ENTRIES_PER_CELL * cells || resolution == 1)
             break;
-        lb->resolution /= 2;
     }
     if (total > UINT32_MAX)
         goto done;
     lb->starts = calloc(cells + 1, sizeof *lb->starts);
     lb->items = rl_malloc_array(total > 0 ? total : 1, sizeof *lb->items);
-    touched = calloc((size_t)FACES * (size_t)lb->resolution, 1);
+    touched = calloc(cells / (size_t)lb->resolution + 1, 1);
     if (!lb->starts || !lb->items || !touched)
         goto done;
     place_items(lb, &lists, count, order, touched);
-    sum_starts(lb->starts, touched, lb->resolution); /* the end of each cell */
+    sum_starts(lb->starts, touched, cells, lb->resolution); /* the end of each cell */
     lb->starts[cells] = (uint32_t)total;
     place_items(lb, &lists, count, order, NULL);
     status = 0;
@@ -306,7 +393,6 @@ light_buffer *light_buffer_build(vec3 light, double radius, const bbox *boxes, c
     }
     lb->light = light;
     lb->reach = REACH_OF_SCALE * scale;
-    lb->resolution = first_resolution(count);
     for (n = 0; n < count; n++)
         relative[n] = relative_to_light(boxes[n], light, widening, MARGIN_OF_SCALE * scale);
     if (fill_cells(lb, relative, casts, count, order) != 0) {
@@ -329,8 +415,9 @@ void light_buffer_free(light_buffer *lb)
 /* The cell of direction w from the light. */
 static const uint32_t *items_in_direction(const light_buffer *lb, vec3 w, uint32_t *count)
 {
-    double x = fabs(w.x), y = fabs(w.y), z = fabs(w.z), along, u, v, half, step;
-    int face;
+    double x = fabs(w.x), y = fabs(w.y), z = fabs(w.z), along, u, v, inverse;
+    const face_window *window;
+    int face, resolution = lb->resolution;
     size_t k;
     if (x >= y && x >= z) {
         face = w.x < 0.0, along = x, u = w.y, v = w.z;
@@ -341,15 +428,20 @@ static const uint32_t *items_in_direction(const light_buffer *lb, vec3 w, uint32
     }
     if (!(along > 0.0))
         return NULL; /* the origin is the light, or not a number */
-    /* cell_of's (u / along + 1) R / 2 with one division: a few ulps of R
-     * apart, far inside the cells' widening of 1e-9 */
-    half = 0.5 * lb->resolution;
-    step = half / along;
-    u = u * step + half;
-    v = v * step + half;
-    if (isnan(u) || isnan(v))
+    window = &lb->windows[face];
+    /* cells_of's (u / along - u_lo) R / span with one division: a few ulps
+     * of R apart, far inside the ratios' widening of 1e-9 (R / span of a
+     * cell at least) */
+    inverse = 1.0 / along;
+    x = u * inverse * window->u_scale + window->u_offset;
+    y = v * inverse * window->v_scale + window->v_offset;
+    if (isnan(x) || isnan(y))
         return NULL;
-    k = cell_index(face, cell_at(u, lb->resolution), cell_at(v, lb->resolution), lb->resolution);
+    if (window->first < 0 || !(x >= 0.0 && x < resolution && y >= 0.0 && y < resolution)) {
+        *count = 0; /* outside the window: no box is seen there */
+        return lb->items;
+    }
+    k = cell_index(lb, face, (int)x, (int)y);
     *count = lb->starts[k + 1] - lb->starts[k];
     return lb->items + lb->starts[k];
 }

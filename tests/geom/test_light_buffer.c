@@ -2,7 +2,8 @@
  * holds every box the ray meets by the hierarchy's own slab test
  * (bvh_ray_hits_bbox between 0 and the distance), in increasing order and
  * without repeats, at every scale and for rays to a soft light's disc; lights inside boxes, boxes straddling
- * faces and rays aimed at box corners (on cell edges) included; rays too
+ * faces, rays aimed at box corners (on cell edges) and boxes seen in a
+ * small window of one face included; rays too
  * long for the margins and lights out of range get no answer. Through the
  * world: shadow rays to a point light give scene_transmission's bits, and
  * camera rays scene_intersect's hits; so do the shadow rays of a soft light
@@ -160,6 +161,74 @@ START_TEST(test_cells_made_coarser_hold_every_box)
         casts[i] = i % 7 != 3;
     }
     ck_assert_int_lt(check_cells_of(&d, 1.0, 0.0, light, boxes, casts), 64);
+}
+END_TEST
+
+/* Boxes seen from the light in a small part of one face (a cluster 40
+ * away, a fortieth of a face wide): the cells cut only that window, so
+ * every box a ray meets is still in its cell, a ray outside the window
+ * gets an empty cell (not "no answer"), and the cells are fine enough to
+ * list a small part of the boxes (cells over the whole face would put the
+ * cluster in one or two of them). */
+START_TEST(test_cells_cut_only_the_window)
+{
+    static const double scales[] = {1.0, 1e-120, 1e120};
+    double s = scales[_i];
+    bbox boxes[BOXES];
+    unsigned char casts[BOXES];
+    draw d = {401 + (uint64_t)_i, 0};
+    vec3 light = vec3_make(0.0, 0.0, 0.0), centre = vec3_make(0.3 * s, 40.0 * s, -0.2 * s);
+    light_buffer *lb;
+    unsigned long long listed = 0;
+    int i, n, rays = (int)test_trials(4000, 400), met = 0, outside = 0;
+    for (i = 0; i < BOXES; i++) {
+        vec3 c = vec3_add(centre, vec3_scale(next_in_cube(&d, 0.5), s));
+        vec3 half = vec3_scale(vec3_make(next_range(&d, 0.001, 0.05), next_range(&d, 0.001, 0.05),
+                                         next_range(&d, 0.001, 0.05)), s);
+        boxes[i] = bbox_make(vec3_sub(c, half), vec3_add(c, half));
+        casts[i] = i % 9 != 4;
+    }
+    lb = light_buffer_build(light, 0.0, boxes, casts, BOXES, NULL);
+    ck_assert_ptr_nonnull(lb);
+    for (i = 0; i < rays; i++) {
+        /* beyond a point of the cluster's cube widened by a fifth, or beyond a box corner */
+        const bbox *b = &boxes[i % BOXES];
+        vec3 through = i % 2 ? vec3_add(centre, vec3_scale(next_in_cube(&d, 0.6), s))
+                             : vec3_make(next_unit(&d) < 0.5 ? b->lo.x : b->hi.x, next_unit(&d) < 0.5 ? b->lo.y : b->hi.y,
+                                         next_unit(&d) < 0.5 ? b->lo.z : b->hi.z);
+        vec3 origin = vec3_add(through, vec3_scale(vec3_sub(through, light), next_range(&d, 0.001, 0.2)));
+        vec3 delta = vec3_sub(light, origin);
+        double distance = vec3_length(delta);
+        const uint32_t *items;
+        uint32_t count, k = 0;
+        int hits = 0;
+        bvh_ray br;
+        ray r;
+        r.origin = origin;
+        r.direction = vec3_scale(delta, 1.0 / distance);
+        items = light_buffer_items(lb, origin, distance, &count);
+        if (items == NULL)
+            ck_abort_msg("scale %g, ray %d: no answer", s, i);
+        listed += count;
+        bvh_ray_init(&br, &r);
+        for (n = 0; n < BOXES; n++) {
+            double entry;
+            while (k < count && items[k] < (uint32_t)n)
+                k++;
+            if (!casts[n] || !bvh_ray_hits_bbox(&br, boxes[n], 0.0, distance, &entry))
+                continue;
+            hits++;
+            if (!(k < count && items[k] == (uint32_t)n))
+                ck_abort_msg("scale %g, ray %d: meets box %d, not in its cell", s, i, n);
+        }
+        met += hits > 0;
+        outside += count == 0;
+    }
+    ck_assert_msg(met > rays / 4, "scale %g: only %d of %d rays met a box: the test is too weak", s, met, rays);
+    ck_assert_msg(outside > rays / 20, "scale %g: only %d of %d rays had an empty cell", s, outside, rays);
+    ck_assert_msg(listed < (unsigned long long)rays * BOXES / 8, "scale %g: %llu boxes listed for %d rays", s, listed,
+                  rays);
+    light_buffer_free(lb);
 }
 END_TEST
 
@@ -637,6 +706,7 @@ Suite *suite_light_buffer(void)
     tcase_add_loop_test(tc, test_cells_hold_every_box_a_ray_to_the_disc_meets, 0, 3);
     tcase_add_test(tc, test_cells_made_coarser_hold_every_box);
     tcase_add_test(tc, test_cells_are_selective);
+    tcase_add_loop_test(tc, test_cells_cut_only_the_window, 0, 3);
     tcase_add_test(tc, test_out_of_range);
     tcase_add_test(tc, test_boxes_around_the_light);
     tcase_add_test(tc, test_world_shadow_rays_match_the_hierarchy);
