@@ -55,6 +55,16 @@ static int allocate_cache(render_ctx *ctx, rl_error *err)
     return 0;
 }
 
+/* As light_transmission decides: softness above 0 and a size (4.10.3). */
+static int any_soft_light(const scene *s)
+{
+    int i;
+    for (i = 0; i < s->light_count; i++)
+        if (!(s->lights[i].softness == 0 || s->lights[i].size <= 0.0))
+            return 1;
+    return 0;
+}
+
 render_ctx *render_ctx_new(const scene *s, const render_settings *rs, rl_error *err)
 {
     render_ctx *ctx = calloc(1, sizeof *ctx);
@@ -71,6 +81,7 @@ render_ctx *render_ctx_new(const scene *s, const render_settings *rs, rl_error *
     geom_ctx_init(&ctx->geom);
     ctx->cache_row = -1;
     ctx->cache_stamp = 1;
+    ctx->ray_ids_used = any_soft_light(s);
     ctx->cells = ctx->settings.aa_level >= 1 ? 1 << (ctx->settings.aa_level - 1) : 0;
     if (ctx->cells && allocate_cache(ctx, err) != 0) {
         render_ctx_free(ctx);

@@ -44,6 +44,9 @@ struct render_ctx {
     pending_ray *stack; /* the tracer's explicit stack: no C recursion */
     int stack_count, stack_capacity;
     int out_of_memory;
+    /* Some light is soft (4.10.3): its shadow rays are jittered by their
+     * ray's id, so spawned rays need ids of their own. */
+    int ray_ids_used;
 
     /* Anti-aliasing: the finest grid has `cells` points per pixel side;
      * the cache holds one row of pixels: (cells + 1) grid rows. */

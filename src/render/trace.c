@@ -167,7 +167,7 @@ static void spawn(render_ctx *ctx, const pending_ray *parent, const shading_poin
     child.weight = weight;
     child.depth = parent->depth + 1;
     child.near_rank = sp->rank;
-    child.id = rng_hash2(parent->id, kind);
+    child.id = ctx->ray_ids_used ? rng_hash2(parent->id, kind) : parent->id; /* no soft light: nothing reads it */
     (*counter)++;
     push_ray(ctx, &child);
 }
