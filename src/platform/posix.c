@@ -30,7 +30,18 @@
 
 const char *platform_name(void) { return "posix"; }
 
-#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE)
+/* A sanitizer's allocator does not take its memory from the heap: the
+ * probe would only cost it a 64 MiB block to poison and keep. */
+#if defined(__SANITIZE_ADDRESS__)
+#define RAYLAB_SANITIZED_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || __has_feature(thread_sanitizer)
+#define RAYLAB_SANITIZED_ALLOCATOR 1
+#endif
+#endif
+
+#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(RAYLAB_SANITIZED_ALLOCATOR)
+#define RAYLAB_ADVISE_HUGE_HEAP 1
 /* The heap's first HEAP_HUGE_RESERVE bytes are reserved at once (one
  * block of that size, freed) and advised for transparent huge pages
  * (docs/portability.md, "The allocator"): one fault then maps 2 MiB, not
@@ -82,7 +93,7 @@ void platform_tune_memory(void)
     mallopt(M_MMAP_THRESHOLD, 1 << 30);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
-#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE)
+#if defined(RAYLAB_ADVISE_HUGE_HEAP)
     advise_huge_heap();
 #endif
 }
