@@ -239,6 +239,17 @@ typedef struct bvh_pending_child {
     double entry;
 } bvh_pending_child;
 
+/* Of a pair node whose children the ray meets (hit0, hit1, not both 0):
+ * the child to visit first, the nearer by entry distance, child 0 on a
+ * tie. The searches take the other one, when both are met, by a selection
+ * rather than a branch: these outcomes are as good as random, and the
+ * mispredicted branches cost the sphere grid about 4 % of its time
+ * (docs/performance.md, "The fourth round"). */
+static inline int bvh_pair_first(int hit0, int hit1, double entry0, double entry1)
+{
+    return hit0 && (!hit1 || entry0 <= entry1) ? 0 : 1;
+}
+
 
 /* Called for each item of a leaf the ray reaches: tests it against the
  * interval (tmin, *tmax) and, on a hit, lowers *tmax to the hit's

@@ -589,17 +589,16 @@ static void search_hierarchy(const trianglelist_shape *list, mesh_search *s, dou
                 double entry0, entry1;
                 int hit0 = bvh_pair_hits_float_child(&box_ray, &n->bounds[0][0][0], 0, s->tmin, s->nearest, &entry0);
                 int hit1 = bvh_pair_hits_float_child(&box_ray, &n->bounds[0][0][0], 1, s->tmin, s->nearest, &entry1);
-                if (hit0 && hit1) {
-                    int near = entry1 < entry0 ? 1 : 0;
-                    stack[top].child = n->child[1 - near];
-                    stack[top++].entry = near ? entry0 : entry1;
-                    at = n->child[near];
-                    entry = near ? entry1 : entry0;
-                    continue;
-                }
-                if (hit0 || hit1) {
-                    at = n->child[hit0 ? 0 : 1];
-                    entry = hit0 ? entry0 : entry1;
+                if (hit0 | hit1) {
+                    /* the other child kept when both are met (the slot is
+                     * written either way; the stack has room for one more
+                     * than the tree's depth) */
+                    int first = bvh_pair_first(hit0, hit1, entry0, entry1);
+                    stack[top].child = n->child[1 - first];
+                    stack[top].entry = first ? entry0 : entry1;
+                    top += hit0 & hit1;
+                    at = n->child[first];
+                    entry = first ? entry1 : entry0;
                     continue;
                 }
             }

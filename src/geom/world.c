@@ -634,17 +634,16 @@ static void search_hierarchy(const scene_geometry *g, world_search *ws, double t
                 double entry0, entry1;
                 int hit0 = bvh_pair_hits_child(&pr, &n->bounds[0][0][0], 0, tmin, *tmax, &entry0);
                 int hit1 = bvh_pair_hits_child(&pr, &n->bounds[0][0][0], 1, tmin, *tmax, &entry1);
-                if (hit0 && hit1) {
-                    int near = entry0 <= entry1 ? 0 : 1;
-                    stack[top].child = n->child[1 - near];
-                    stack[top++].entry = near ? entry0 : entry1;
-                    at = n->child[near];
-                    entry = near ? entry1 : entry0;
-                    continue;
-                }
-                if (hit0 || hit1) {
-                    at = n->child[hit0 ? 0 : 1];
-                    entry = hit0 ? entry0 : entry1;
+                if (hit0 | hit1) {
+                    /* the other child kept when both are met (the slot is
+                     * written either way; the stack has room for one more
+                     * than the tree's depth) */
+                    int first = bvh_pair_first(hit0, hit1, entry0, entry1);
+                    stack[top].child = n->child[1 - first];
+                    stack[top].entry = first ? entry0 : entry1;
+                    top += hit0 & hit1;
+                    at = n->child[first];
+                    entry = first ? entry1 : entry0;
                     continue;
                 }
             }
@@ -906,14 +905,11 @@ static int transmit_in_order(const scene_geometry *g, transmission_search *ts, c
             const bvh_pair_node *n = &g->pairs[at.first];
             double entry0, entry1;
             int hit0 = transmission_reaches(ts, &ray_data, n, 0, &entry0), hit1 = transmission_reaches(ts, &ray_data, n, 1, &entry1);
-            if (hit0 && hit1) {
-                int near = entry0 <= entry1 ? 0 : 1;
-                stack[top++] = n->child[1 - near];
-                at = n->child[near];
-                continue;
-            }
-            if (hit0 || hit1) {
-                at = n->child[hit0 ? 0 : 1];
+            if (hit0 | hit1) {
+                int first = bvh_pair_first(hit0, hit1, entry0, entry1);
+                stack[top] = n->child[1 - first]; /* kept when both are met */
+                top += hit0 & hit1;
+                at = n->child[first];
                 continue;
             }
         }
