@@ -430,8 +430,8 @@ static const uint32_t *items_in_direction(const light_buffer *lb, vec3 w, uint32
         return NULL; /* the origin is the light, or not a number */
     window = &lb->windows[face];
     /* cells_of's (u / along - u_lo) R / span with one division: a few ulps
-     * of R apart, far inside the ratios' widening of 1e-9 (R / span of a
-     * cell at least) */
+     * of R apart, far inside the ratios' widening of 1e-9, which is at
+     * least 1e-9 R / 2 cells (a span is at most 2) */
     inverse = 1.0 / along;
     x = u * inverse * window->u_scale + window->u_offset;
     y = v * inverse * window->v_scale + window->v_offset;

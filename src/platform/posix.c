@@ -70,11 +70,13 @@ static void advise_huge_heap(void)
     if (sizeof(void *) < 8 || before == (uintptr_t)-1)
         return; /* a 32-bit address space is too small to reserve in */
     probe = malloc(HEAP_HUGE_RESERVE);
-    top = (uintptr_t)probe;
+    if (probe == NULL)
+        return;
+    top = (uintptr_t)probe; /* taken before the free, after which the pointer is indeterminate */
     free(probe);
     end = (uintptr_t)sbrk(0);
-    if (probe == NULL || end == (uintptr_t)-1 || end <= before || top > end || end - top < HEAP_HUGE_RESERVE)
-        return; /* malloc does not take its memory from this heap (a sanitizer's allocator) */
+    if (end == (uintptr_t)-1 || end <= before || top > end || end - top < HEAP_HUGE_RESERVE)
+        return; /* malloc did not take the block from this heap (valgrind's allocator, a mapping) */
     begin = round_to_huge_page(top, 1);
     end = round_to_huge_page(top + HEAP_HUGE_RESERVE, 0); /* below the header after the block */
     if (end <= begin || madvise((void *)begin, end - begin, MADV_HUGEPAGE) != 0)
