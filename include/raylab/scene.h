@@ -55,6 +55,10 @@ typedef struct light {
     double jitter; /* 4.10.3.3: default 0.1 */
 } light;
 
+/* 4.10.3: a light is soft (a disc of shadow rays) with a softness and a
+ * size; otherwise it is a point. */
+static inline int light_is_point(const light *l) { return l->softness == 0 || l->size <= 0.0; }
+
 typedef struct camera {
     srcloc loc;
     vec3 location;  /* 4.11.1: default 0 -10 1 */

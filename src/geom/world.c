@@ -267,14 +267,6 @@ static void count_filters(scene_geometry *g)
     g->ordered_shadows = filtering >= 2;
 }
 
-/* 4.10.3: a light with softness 0 or no size is a point; its shadow rays
- * all end at its location. A soft light's rays end anywhere on its disc,
- * and a buffer for them (boxes widened by the disc's radius) lists so many
- * objects in each cell, once the disc is as wide as the gaps between
- * objects, that the hierarchy is cheaper (docs/performance.md, "Shadow
- * rays: the light buffer"). */
-static int is_point_light(const light *l) { return l->softness == 0 || l->size <= 0.0; }
-
 /* Each bounded entry's box, beside the entries (for the buffers' box tests). */
 static int keep_boxes(scene_geometry *g, const bbox *boxes)
 {
@@ -294,7 +286,12 @@ static int keep_boxes(scene_geometry *g, const bbox *boxes)
  * in their order), with `casts` telling which cast shadows. Only where any
  * order of the shadow tests gives the same answer (at most one object
  * filters light); a light whose buffer cannot be built keeps the
- * hierarchy, which is always right. */
+ * hierarchy, which is always right. A point light's shadow rays all end at
+ * its location (4.10.3); a soft light's end anywhere on its disc, and a
+ * buffer for them (boxes widened by the disc's radius) lists so many
+ * objects in each cell, once the disc is as wide as the gaps between
+ * objects, that the hierarchy is cheaper (docs/performance.md, "Shadow
+ * rays: the light buffer"). */
 static int build_light_buffers(const scene *s, scene_geometry *g, const bbox *boxes, unsigned char *casts)
 {
     int i;
@@ -307,7 +304,7 @@ static int build_light_buffers(const scene *s, scene_geometry *g, const bbox *bo
     for (i = 0; i < g->bounded_count; i++)
         casts[i] = g->bounded[i].shadow != SHADOW_NONE;
     for (i = 0; i < s->light_count; i++)
-        if (is_point_light(&s->lights[i]))
+        if (light_is_point(&s->lights[i]))
             g->light_buffers[i] =
                 light_buffer_build(s->lights[i].location, 0.0, boxes, casts, g->bounded_count, NULL);
     return 0;

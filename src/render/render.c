@@ -55,12 +55,11 @@ static int allocate_cache(render_ctx *ctx, rl_error *err)
     return 0;
 }
 
-/* As light_transmission decides: softness above 0 and a size (4.10.3). */
 static int any_soft_light(const scene *s)
 {
     int i;
     for (i = 0; i < s->light_count; i++)
-        if (!(s->lights[i].softness == 0 || s->lights[i].size <= 0.0))
+        if (!light_is_point(&s->lights[i]))
             return 1;
     return 0;
 }

@@ -100,7 +100,7 @@ static rgb soft_light_transmission(render_ctx *ctx, const light *l, int light_in
  * light, the mean over its disc for a soft one. */
 static inline rgb light_transmission(render_ctx *ctx, const light *l, int light_index, vec3 origin, uint64_t id)
 {
-    if (l->softness == 0 || l->size <= 0.0)
+    if (light_is_point(l))
         return shadow_transmission(ctx, origin, l->location, light_index);
     return soft_light_transmission(ctx, l, light_index, origin, id);
 }

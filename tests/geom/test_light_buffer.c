@@ -65,51 +65,66 @@ static vec3 near_point(draw *d, vec3 c, double radius)
     return vec3_add(c, vec3_scale(p, radius));
 }
 
+/* One ray from origin to target (a point of the light or of its disc):
+ * the buffer answers, its cell is in increasing order, holds no box that
+ * casts no shadow and every box the ray meets by the hierarchy's own slab
+ * test. Returns the boxes met; *listed is the cell's size. */
+static int check_ray(const light_buffer *lb, const bbox *boxes, const unsigned char *casts, vec3 origin, vec3 target,
+                     double s, int i, uint32_t *listed)
+{
+    vec3 delta = vec3_sub(target, origin);
+    double distance = vec3_length(delta);
+    const uint32_t *items;
+    uint32_t count, k;
+    int n, met = 0;
+    bvh_ray br;
+    ray r;
+    *listed = 0;
+    if (distance == 0.0)
+        return 0;
+    r.origin = origin;
+    r.direction = vec3_scale(delta, 1.0 / distance);
+    items = light_buffer_items(lb, origin, distance, &count);
+    if (items == NULL)
+        ck_abort_msg("scale %g, ray %d: no answer", s, i);
+    for (k = 1; k < count; k++)
+        if (items[k - 1] >= items[k])
+            ck_abort_msg("scale %g, ray %d: the cell is not in increasing order", s, i);
+    bvh_ray_init(&br, &r);
+    for (n = 0, k = 0; n < BOXES; n++) {
+        double entry;
+        int in_cell;
+        while (k < count && items[k] < (uint32_t)n)
+            k++;
+        in_cell = k < count && items[k] == (uint32_t)n;
+        if (!casts[n] && in_cell)
+            ck_abort_msg("scale %g, ray %d: box %d casts no shadow but is in the cell", s, i, n);
+        if (!casts[n] || !bvh_ray_hits_bbox(&br, boxes[n], 0.0, distance, &entry))
+            continue;
+        met++;
+        if (!in_cell)
+            ck_abort_msg("scale %g, ray %d from (%.17g %.17g %.17g): meets box %d, not in its cell", s, i, origin.x,
+                         origin.y, origin.z, n);
+    }
+    *listed = count;
+    return met;
+}
+
 /* Rays end at the light, or (radius > 0) within that radius of it: every
  * box a ray meets is in its cell. Returns the buffer's resolution. */
 static int check_cells_of(draw *d, double s, double radius, vec3 light, const bbox *boxes,
                           const unsigned char *casts)
 {
     light_buffer *lb;
-    int i, n, rays = (int)test_trials(20000, 1000), met = 0, resolution;
+    int i, rays = (int)test_trials(20000, 1000), met = 0, resolution;
+    uint32_t listed;
     lb = light_buffer_build(light, radius * s, boxes, casts, BOXES, NULL);
     ck_assert_ptr_nonnull(lb);
     resolution = light_buffer_resolution(lb);
     ck_assert_int_ge(resolution, 1);
     for (i = 0; i < rays; i++) {
-        vec3 origin = ray_origin(d, s, light, boxes), target = near_point(d, light, radius * s);
-        vec3 delta = vec3_sub(target, origin);
-        double distance = vec3_length(delta);
-        const uint32_t *items;
-        uint32_t count, k = 0;
-        bvh_ray br;
-        ray r;
-        if (distance == 0.0)
-            continue;
-        r.origin = origin;
-        r.direction = vec3_scale(delta, 1.0 / distance);
-        items = light_buffer_items(lb, origin, distance, &count);
-        if (items == NULL)
-            ck_abort_msg("scale %g, ray %d: no answer", s, i);
-        for (k = 1; k < count; k++)
-            if (items[k - 1] >= items[k])
-                ck_abort_msg("scale %g, ray %d: the cell is not in increasing order", s, i);
-        bvh_ray_init(&br, &r);
-        for (n = 0, k = 0; n < BOXES; n++) {
-            double entry;
-            int in_cell;
-            while (k < count && items[k] < (uint32_t)n)
-                k++;
-            in_cell = k < count && items[k] == (uint32_t)n;
-            if (!casts[n] && in_cell)
-                ck_abort_msg("scale %g, ray %d: box %d casts no shadow but is in the cell", s, i, n);
-            if (!casts[n] || !bvh_ray_hits_bbox(&br, boxes[n], 0.0, distance, &entry))
-                continue;
-            met++;
-            if (!in_cell)
-                ck_abort_msg("scale %g, ray %d from (%.17g %.17g %.17g): meets box %d, not in its cell", s, i, origin.x,
-                             origin.y, origin.z, n);
-        }
+        vec3 origin = ray_origin(d, s, light, boxes);
+        met += check_ray(lb, boxes, casts, origin, near_point(d, light, radius * s), s, i, &listed);
     }
     ck_assert_msg(met > rays / 2, "scale %g: only %d boxes met by %d rays: the test is too weak", s, met, rays);
     light_buffer_free(lb);
@@ -180,7 +195,7 @@ START_TEST(test_cells_cut_only_the_window)
     vec3 light = vec3_make(0.0, 0.0, 0.0), centre = vec3_make(0.3 * s, 40.0 * s, -0.2 * s);
     light_buffer *lb;
     unsigned long long listed = 0;
-    int i, n, rays = (int)test_trials(4000, 400), met = 0, outside = 0;
+    int i, rays = (int)test_trials(4000, 400), met = 0, outside = 0;
     for (i = 0; i < BOXES; i++) {
         vec3 c = vec3_add(centre, vec3_scale(next_in_cube(&d, 0.5), s));
         vec3 half = vec3_scale(vec3_make(next_range(&d, 0.001, 0.05), next_range(&d, 0.001, 0.05),
@@ -197,31 +212,9 @@ START_TEST(test_cells_cut_only_the_window)
                              : vec3_make(next_unit(&d) < 0.5 ? b->lo.x : b->hi.x, next_unit(&d) < 0.5 ? b->lo.y : b->hi.y,
                                          next_unit(&d) < 0.5 ? b->lo.z : b->hi.z);
         vec3 origin = vec3_add(through, vec3_scale(vec3_sub(through, light), next_range(&d, 0.001, 0.2)));
-        vec3 delta = vec3_sub(light, origin);
-        double distance = vec3_length(delta);
-        const uint32_t *items;
-        uint32_t count, k = 0;
-        int hits = 0;
-        bvh_ray br;
-        ray r;
-        r.origin = origin;
-        r.direction = vec3_scale(delta, 1.0 / distance);
-        items = light_buffer_items(lb, origin, distance, &count);
-        if (items == NULL)
-            ck_abort_msg("scale %g, ray %d: no answer", s, i);
+        uint32_t count;
+        met += check_ray(lb, boxes, casts, origin, light, s, i, &count) > 0;
         listed += count;
-        bvh_ray_init(&br, &r);
-        for (n = 0; n < BOXES; n++) {
-            double entry;
-            while (k < count && items[k] < (uint32_t)n)
-                k++;
-            if (!casts[n] || !bvh_ray_hits_bbox(&br, boxes[n], 0.0, distance, &entry))
-                continue;
-            hits++;
-            if (!(k < count && items[k] == (uint32_t)n))
-                ck_abort_msg("scale %g, ray %d: meets box %d, not in its cell", s, i, n);
-        }
-        met += hits > 0;
         outside += count == 0;
     }
     ck_assert_msg(met > rays / 4, "scale %g: only %d of %d rays met a box: the test is too weak", s, met, rays);
