@@ -100,7 +100,10 @@ static rgb soft_light_transmission(render_ctx *ctx, const light *l, int light_in
  * light, the mean over its disc for a soft one. */
 static inline rgb light_transmission(render_ctx *ctx, const light *l, int light_index, vec3 origin, uint64_t id)
 {
-    if (light_is_point(l))
+    /* light_is_point, written out: the call moved gcc's link-time
+     * inlining of the tracer (14 million more instructions on the sphere
+     * grid, docs/performance.md, "The fourth round") */
+    if (l->softness == 0 || l->size <= 0.0)
         return shadow_transmission(ctx, origin, l->location, light_index);
     return soft_light_transmission(ctx, l, light_index, origin, id);
 }
