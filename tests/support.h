@@ -7,6 +7,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "raylab/color.h"
 #include "raylab/error.h"
 #include "raylab/vec3.h"
 
@@ -51,6 +52,18 @@ static inline vec3 next_in_cube(draw *d, double half)
 {
     double x = next_range(d, -half, half), y = next_range(d, -half, half);
     return vec3_make(x, y, next_range(d, -half, half));
+}
+
+/* Light through the world as black, clear (all of it) or tinted: the
+ * counts by which shadow tests show they are strong enough. */
+static inline void tally_light(rgb a, int *black, int *clear, int *tinted)
+{
+    if (rgb_is_black(a))
+        ++*black;
+    else if (a.r == 1.0 && a.g == 1.0 && a.b == 1.0)
+        ++*clear;
+    else
+        ++*tinted;
 }
 
 /* Warnings captured for assertions: the last one, where, and how many. */

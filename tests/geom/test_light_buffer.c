@@ -310,6 +310,29 @@ END_TEST
 
 /* ---- through the world -------------------------------------------------- */
 
+/* An opaque texture and a glass one (its light tinted 0.9 0.5 0.25), the
+ * defaults otherwise; free_scene frees them with the scene. */
+static void make_textures(texture **opaque, texture **glass)
+{
+    *opaque = calloc(1, sizeof **opaque);
+    *glass = calloc(1, sizeof **glass);
+    ck_assert_ptr_nonnull(*opaque);
+    ck_assert_ptr_nonnull(*glass);
+    ck_assert_int_eq(texture_init_default(*opaque), 0);
+    ck_assert_int_eq(texture_init_default(*glass), 0);
+    (*glass)->filter = rgb_make(0.9, 0.5, 0.25);
+}
+
+static void free_scene(scene *s, geom_ctx *ctx, texture *opaque, texture *glass)
+{
+    geom_ctx_free(ctx);
+    scene_free(s);
+    texture_free(opaque);
+    texture_free(glass);
+    free(opaque);
+    free(glass);
+}
+
 static void add_object(scene *s, object *o, const texture *t, int line)
 {
     ck_assert_ptr_nonnull(o);
@@ -325,18 +348,14 @@ static void add_object(scene *s, object *o, const texture *t, int line)
 START_TEST(test_world_shadow_rays_match_the_hierarchy)
 {
     scene *s = scene_new("lights.rl");
-    texture *opaque = calloc(1, sizeof *opaque), *glass = calloc(1, sizeof *glass);
+    texture *opaque, *glass;
     static const double light_places[][3] = {{0, 0, 30}, {3, -2, 1}, {0.2, 0.1, 0.3}, {-40, 25, 9}};
     geom_ctx ctx;
     draw d = {11, 0};
     rl_error err;
     int i, k, rays = (int)test_trials(20000, 1000), black = 0, tinted = 0, clear = 0;
     unsigned long long tests_buffer = 0, tests_hierarchy = 0;
-    ck_assert_ptr_nonnull(opaque);
-    ck_assert_ptr_nonnull(glass);
-    ck_assert_int_eq(texture_init_default(opaque), 0);
-    ck_assert_int_eq(texture_init_default(glass), 0);
-    glass->filter = rgb_make(0.9, 0.5, 0.25);
+    make_textures(&opaque, &glass);
     for (i = 0; i < 200; i++) {
         vec3 c = next_in_cube(&d, 12.0);
         if (i % 2)
@@ -373,23 +392,13 @@ START_TEST(test_world_shadow_rays_match_the_hierarchy)
         if (!(a.r == b.r && a.g == b.g && a.b == b.b))
             ck_abort_msg("light %d, ray %d: buffer (%.17g %.17g %.17g), hierarchy (%.17g %.17g %.17g)", light_index, i,
                          a.r, a.g, a.b, b.r, b.g, b.b);
-        if (rgb_is_black(a))
-            black++;
-        else if (a.r == 1.0 && a.g == 1.0 && a.b == 1.0)
-            clear++;
-        else
-            tinted++;
+        tally_light(a, &black, &clear, &tinted);
     }
     ck_assert_msg(black > rays / 10 && clear > rays / 10 && tinted > rays / 200,
                   "%d black, %d clear, %d tinted: the test is too weak", black, clear, tinted);
     /* the buffer answered (it tests other objects than the hierarchy) */
     ck_assert_msg(tests_buffer != tests_hierarchy, "the same %llu tests: was the buffer used?", tests_buffer);
-    geom_ctx_free(&ctx);
-    scene_free(s);
-    texture_free(opaque);
-    texture_free(glass);
-    free(opaque);
-    free(glass);
+    free_scene(s, &ctx, opaque, glass);
 }
 END_TEST
 
@@ -406,17 +415,13 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
     static const double sizes[] = {6.0, 1.0, 0.5, 20.0};
     double k = scales[_i];
     scene *s = scene_new("soft.rl");
-    texture *opaque = calloc(1, sizeof *opaque), *glass = calloc(1, sizeof *glass);
+    texture *opaque, *glass;
     geom_ctx ctx;
     draw d = {41 + (uint64_t)_i, 0};
     rl_error err;
     int i, j, points = (int)test_trials(2000, 400), black = 0, tinted = 0, clear = 0, selective = 0;
     int clear_shafts = 0;
-    ck_assert_ptr_nonnull(opaque);
-    ck_assert_ptr_nonnull(glass);
-    ck_assert_int_eq(texture_init_default(opaque), 0);
-    ck_assert_int_eq(texture_init_default(glass), 0);
-    glass->filter = rgb_make(0.9, 0.5, 0.25);
+    make_textures(&opaque, &glass);
     for (i = 0; i < 200; i++) {
         vec3 c = vec3_scale(next_in_cube(&d, 12.0), k);
         if (i % 2)
@@ -476,12 +481,7 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
             if (shaft.clear && !(b.r == 1.0 && b.g == 1.0 && b.b == 1.0))
                 ck_abort_msg("point %d, ray %d: a clear shaft, but the hierarchy finds (%.17g %.17g %.17g)", i, j, b.r,
                              b.g, b.b);
-            if (rgb_is_black(a))
-                black++;
-            else if (a.r == 1.0 && a.g == 1.0 && a.b == 1.0)
-                clear++;
-            else
-                tinted++;
+            tally_light(a, &black, &clear, &tinted);
         }
     }
     ck_assert_msg(black > points && clear > points && tinted > points / 20 && selective > points / 4 &&
@@ -495,12 +495,7 @@ START_TEST(test_soft_shadow_rays_match_the_hierarchy)
         shadow_shaft shaft;
         ck_assert_int_eq(scene_shadow_shaft(s, vec3_make(0, 0, 20 * k), vec3_make(0, 0, 30 * k), k, &shaft, &ctx), 0);
     }
-    geom_ctx_free(&ctx);
-    scene_free(s);
-    texture_free(opaque);
-    texture_free(glass);
-    free(opaque);
-    free(glass);
+    free_scene(s, &ctx, opaque, glass);
 }
 END_TEST
 

@@ -398,12 +398,7 @@ START_TEST(test_transmission_matches_every_object)
             ck_assert_msg(fabs(a.r - b.r) <= 1e-15 && fabs(a.g - b.g) <= 1e-15 && fabs(a.b - b.b) <= 1e-15,
                           "%d filtering, ray %d: world (%.17g %.17g %.17g), every object (%.17g %.17g %.17g)",
                           filtering, i, a.r, a.g, a.b, b.r, b.g, b.b);
-        if (rgb_is_black(a))
-            black++;
-        else if (a.r == 1.0 && a.g == 1.0 && a.b == 1.0)
-            clear++;
-        else
-            tinted++;
+        tally_light(a, &black, &clear, &tinted);
     }
     ck_assert_msg(black > rays / 20 && clear > rays / 20 && (filtering == 0 ? tinted == 0 : tinted > rays / 200),
                   "%d filtering: %d black, %d clear, %d tinted: the test is too weak", filtering, black, clear, tinted);
