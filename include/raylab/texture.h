@@ -157,6 +157,14 @@ typedef struct texture {
      * or not prepared (texture_init_default and texture_copy clear it). */
     int prepared_uniform;
     rgb prepared_color;
+    /* Also set by texture_prepare, for what the tracer reads at every hit,
+     * and valid only while `prepared` is 1 (texture_init_default and
+     * texture_copy clear it): whether reflect and filter are other than
+     * black (4.4.4, 4.4.9), and phongsize as highlight_whole_power gives
+     * it. */
+    int prepared;
+    int prepared_reflects, prepared_filters;
+    int prepared_power;
 } texture;
 
 /* The hard-coded defaults of 4.4: colour 1 0.3 0 (to black), pattern none,
@@ -184,5 +192,21 @@ rgb texture_uniform_color(const texture *t);
  * color's, the same bits), for the tracer to read without a call; to be
  * run again after any change to the texture. */
 void texture_prepare(texture *t);
+
+/* Does the texture reflect (4.4.4), let light through (4.4.9)? From the
+ * cache when prepared. */
+static inline int texture_reflects(const texture *t)
+{
+    return t->prepared ? t->prepared_reflects : !rgb_is_black(t->reflect);
+}
+
+static inline int texture_filters(const texture *t)
+{
+    return t->prepared ? t->prepared_filters : !rgb_is_black(t->filter);
+}
+
+/* 4.4.8: the exponent n as a whole number of squarings' worth, 0 to 4096,
+ * or -1 when it is not one (highlight_power then uses pow). */
+int highlight_whole_power(double n);
 
 #endif

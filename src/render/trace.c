@@ -182,10 +182,10 @@ static void spawn_children(render_ctx *ctx, const pending_ray *pr, const shading
     vec3 d = pr->r.direction;
     if (pr->depth >= ctx->settings.recdepth)
         return;
-    if (!rgb_is_black(t->reflect))
+    if (texture_reflects(t))
         spawn(ctx, pr, sp, reflect_direction(d, sp->normal), rgb_mul(keep, t->reflect), RNG_CHILD_RAY + 1,
               &ctx->stats.reflected_rays);
-    if (!rgb_is_black(t->filter)) {
+    if (texture_filters(t)) {
         double eta = sp->entering ? 1.0 / t->ior : t->ior;
         vec3 refracted;
         if (t->ior == 1.0)

@@ -17,29 +17,38 @@ double lambert_term(vec3 normal, vec3 to_light)
  * relative error under n ulps (each squaring doubles the error before it:
  * (n - 1) u to first order; docs/shading.md, "The highlight's power");
  * otherwise pow. */
-double highlight_power(double c, double n)
+static double power_by_squaring(double c, int whole, double n)
 {
     double result = 1.0, base = c;
-    unsigned whole;
-    if (!(n >= 0.0 && n <= 4096.0) || n != floor(n))
+    unsigned bits;
+    if (whole < 0)
         return pow(c, n);
-    for (whole = (unsigned)n; whole != 0; whole >>= 1) {
-        if (whole & 1u)
+    for (bits = (unsigned)whole; bits != 0; bits >>= 1) {
+        if (bits & 1u)
             result *= base;
         base *= base;
     }
     return result;
 }
 
-double phong_term(vec3 normal, vec3 to_light, vec3 to_eye, double phongsize)
+double highlight_power(double c, double n) { return power_by_squaring(c, highlight_whole_power(n), n); }
+
+/* phong_term with N.L already found and the exponent's whole part (or -1)
+ * beside it: light_contribution's lambert term has the same N.L. */
+static double phong_with(double nl, vec3 normal, vec3 to_light, vec3 to_eye, int whole, double phongsize)
 {
     /* R = 2 (N.L) N - L, the light's mirror direction (4.4.7). */
-    double nl = vec3_dot(normal, to_light);
     vec3 r = vec3_sub(vec3_scale(normal, 2.0 * nl), to_light);
     double c = vec3_dot(r, to_eye);
     if (nl <= 0.0 || c <= 0.0)
         return 0.0;
-    return highlight_power(c > 1.0 ? 1.0 : c, phongsize);
+    return power_by_squaring(c > 1.0 ? 1.0 : c, whole, phongsize);
+}
+
+double phong_term(vec3 normal, vec3 to_light, vec3 to_eye, double phongsize)
+{
+    return phong_with(vec3_dot(normal, to_light), normal, to_light, to_eye, highlight_whole_power(phongsize),
+                      phongsize);
 }
 
 rgb filtered_local(const texture *t, rgb local)
@@ -53,8 +62,11 @@ rgb light_contribution(const texture *t, rgb color, vec3 normal, vec3 to_light, 
                        rgb transmission)
 {
     rgb arriving = rgb_mul(light_color, transmission);
-    double diffuse = t->diffuse * lambert_term(normal, to_light);
-    double highlight = t->phong > 0.0 ? t->phong * phong_term(normal, to_light, to_eye, t->phongsize) : 0.0;
+    /* lambert_term and phong_term, sharing N.L and the prepared exponent */
+    double nl = vec3_dot(normal, to_light);
+    double diffuse = t->diffuse * (nl > 0.0 ? nl : 0.0);
+    int whole = t->prepared ? t->prepared_power : highlight_whole_power(t->phongsize);
+    double highlight = t->phong > 0.0 ? t->phong * phong_with(nl, normal, to_light, to_eye, whole, t->phongsize) : 0.0;
     rgb result = filtered_local(t, rgb_scale(rgb_mul(color, arriving), diffuse));
     return rgb_add_scaled(result, arriving, highlight);
 }

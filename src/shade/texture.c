@@ -1,4 +1,5 @@
 /* 4.4 textures: the defaults, ownership, and the colour at a point. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -40,6 +41,7 @@ int texture_copy(texture *dst, const texture *src)
 {
     *dst = *src;
     dst->prepared_uniform = 0; /* the copy may be changed */
+    dst->prepared = 0;
     dst->map.entries = NULL;
     dst->map.count = 0;
     warp_init(&dst->warp);
@@ -87,4 +89,13 @@ void texture_prepare(texture *t)
 {
     t->prepared_uniform = texture_is_uniform(t);
     t->prepared_color = t->prepared_uniform ? texture_uniform_color(t) : rgb_make(0.0, 0.0, 0.0);
+    t->prepared_reflects = !rgb_is_black(t->reflect);
+    t->prepared_filters = !rgb_is_black(t->filter);
+    t->prepared_power = highlight_whole_power(t->phongsize);
+    t->prepared = 1;
+}
+
+int highlight_whole_power(double n)
+{
+    return n >= 0.0 && n <= 4096.0 && n == floor(n) ? (int)n : -1;
 }

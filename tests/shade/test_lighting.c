@@ -95,6 +95,49 @@ START_TEST(contribution_colours)
 }
 END_TEST
 
+/* light_contribution reads the exponent's whole part from a prepared
+ * texture: the same bits as an unprepared one's (which finds it again),
+ * for whole exponents, fractional ones, those beyond 4096 (pow), 0, and
+ * normals that are not numbers; and phong_term's highlight, which the
+ * contribution shares N.L with. */
+START_TEST(prepared_contribution_is_the_same)
+{
+    static const double sizes[] = {10.0, 40.0, 0.0, 1.0, 2.5, 4096.0, 4097.0, 1e6, -3.0};
+    const vec3 normals[] = {vec3_make(0, 0, 1), unit(0.3, -0.2, 1), vec3_make(NAN, 0, 1)};
+    vec3 to_light = unit(1, 0.5, 2), to_eye = unit(-0.9, -0.4, 2);
+    size_t i, j;
+    for (i = 0; i < sizeof sizes / sizeof sizes[0]; i++) {
+        for (j = 0; j < sizeof normals / sizeof normals[0]; j++) {
+            texture raw, prepared;
+            rgb a, b;
+            double want_highlight = phong_term(normals[j], to_light, to_eye, sizes[i]);
+            ck_assert_int_eq(texture_init_default(&raw), 0);
+            raw.phong = 0.5;
+            raw.phongsize = sizes[i];
+            ck_assert_int_eq(texture_copy(&prepared, &raw), 0);
+            texture_prepare(&prepared);
+            ck_assert_int_eq(raw.prepared, 0);
+            ck_assert_int_eq(prepared.prepared, 1);
+            a = light_contribution(&raw, rgb_make(0, 0, 0), normals[j], to_light, to_eye, rgb_make(1, 1, 1),
+                                   rgb_make(1, 1, 1));
+            b = light_contribution(&prepared, rgb_make(0, 0, 0), normals[j], to_light, to_eye, rgb_make(1, 1, 1),
+                                   rgb_make(1, 1, 1));
+            ck_assert_msg(memcmp(&a, &b, sizeof a) == 0, "phongsize %g, normal %zu: prepared differs", sizes[i], j);
+            /* a black object shows only the highlight: phong * phong_term */
+            if (isnan(want_highlight))
+                ck_assert(isnan(a.r));
+            else
+                ck_assert_msg(a.r == 0.5 * want_highlight, "phongsize %g: %.17g, want %.17g", sizes[i], a.r,
+                              0.5 * want_highlight);
+            if (j == 0 && sizes[i] == 40.0)
+                ck_assert(a.r > 0.1); /* near the mirror direction: a highlight to compare */
+            texture_free(&raw);
+            texture_free(&prepared);
+        }
+    }
+}
+END_TEST
+
 START_TEST(mirror_direction)
 {
     vec3 r = reflect_direction(unit(1, 0, -1), vec3_make(0, 0, 1));
@@ -237,6 +280,7 @@ Suite *suite_lighting(void)
     tcase_add_test(tc, highlight_peak_and_width);
     tcase_add_test(tc, highlight_power_against_pow);
     tcase_add_test(tc, contribution_colours);
+    tcase_add_test(tc, prepared_contribution_is_the_same);
     tcase_add_test(tc, mirror_direction);
     tcase_add_test(tc, snell_at_known_angles);
     tcase_add_test(tc, fog_at_known_distances);

@@ -231,6 +231,7 @@ START_TEST(prepare_caches_the_uniform_colour)
     ck_assert(t.prepared_color.g == 0.25 && t.prepared_color.b == 1.0 / 3.0);
     ck_assert_int_eq(texture_copy(&c, &t), 0);
     ck_assert_int_eq(c.prepared_uniform, 0);
+    ck_assert_int_eq(c.prepared, 0);
     texture_free(&c);
     set_blue_green_checker(&t);
     texture_prepare(&t);
@@ -241,6 +242,41 @@ START_TEST(prepare_caches_the_uniform_colour)
     ck_assert_int_eq(t.prepared_uniform, 0);
     free(t.image);
     t.image = NULL;
+    texture_free(&t);
+}
+END_TEST
+
+/* What the tracer reads at every hit (4.4.4, 4.4.8, 4.4.9): whether the
+ * texture reflects and filters, from the cache once prepared (a change
+ * after that shows once prepared again), and the exponent's whole part. */
+START_TEST(prepare_caches_what_every_hit_reads)
+{
+    texture t;
+    ck_assert_int_eq(texture_init_default(&t), 0);
+    ck_assert_int_eq(t.prepared, 0);
+    ck_assert(!texture_reflects(&t) && !texture_filters(&t));
+    t.reflect = rgb_make(0, 0, 0.25);
+    ck_assert(texture_reflects(&t) && !texture_filters(&t)); /* unprepared: from the fields */
+    texture_prepare(&t);
+    ck_assert_int_eq(t.prepared, 1);
+    ck_assert(texture_reflects(&t) && !texture_filters(&t));
+    ck_assert_int_eq(t.prepared_power, 10);
+    t.filter = rgb_make(-0.0, 0.0, 0.0); /* black: -0 is 0 */
+    t.phongsize = 2.5;
+    texture_prepare(&t);
+    ck_assert(!texture_filters(&t));
+    ck_assert_int_eq(t.prepared_power, -1);
+    t.filter = rgb_make(0.5, 0, 0);
+    t.reflect = rgb_make(0, 0, 0);
+    ck_assert(texture_reflects(&t)); /* the cache, until prepared again */
+    texture_prepare(&t);
+    ck_assert(!texture_reflects(&t) && texture_filters(&t));
+    ck_assert_int_eq(highlight_whole_power(0.0), 0);
+    ck_assert_int_eq(highlight_whole_power(4096.0), 4096);
+    ck_assert_int_eq(highlight_whole_power(4097.0), -1);
+    ck_assert_int_eq(highlight_whole_power(-1.0), -1);
+    ck_assert_int_eq(highlight_whole_power(NAN), -1);
+    ck_assert_int_eq(highlight_whole_power(INFINITY), -1);
     texture_free(&t);
 }
 END_TEST
@@ -259,6 +295,7 @@ Suite *suite_texture(void)
     tcase_add_test(tc, copy_is_deep_but_shares_the_raster);
     tcase_add_test(tc, copy_without_image);
     tcase_add_test(tc, prepare_caches_the_uniform_colour);
+    tcase_add_test(tc, prepare_caches_what_every_hit_reads);
     suite_add_tcase(s, tc);
     return s;
 }
