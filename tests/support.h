@@ -7,6 +7,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "geom/shape.h"
 #include "raylab/color.h"
 #include "raylab/error.h"
 #include "raylab/vec3.h"
@@ -64,6 +65,13 @@ static inline void tally_light(rgb a, int *black, int *clear, int *tinted)
         ++*clear;
     else
         ++*tinted;
+}
+
+/* The same hit, to the bit: object, t, part, surface coordinates, side. */
+static inline int same_hit(const hit *a, const hit *b)
+{
+    return a->t == b->t && a->object == b->object && a->part == b->part && a->u == b->u && a->v == b->v &&
+           a->flipped == b->flipped;
 }
 
 /* Warnings captured for assertions: the last one, where, and how many. */

@@ -78,9 +78,16 @@ struct scene_geometry {
      * -1; with the margin of the alone spheres' balls. */
     int *bounded_of_rank;
     int rank_count;
+    /* The way up the pair nodes (search_upward): each pair node's parent
+     * and each bounded entry's leaf, as pair << 1 | child; NO_LINK for the
+     * root and when the root is itself a leaf. */
+    uint32_t *pair_parent, *entry_leaf;
     double alone_margin;
     world_stats stats;
 };
+
+/* No parent (the root), or no pair node at all. */
+#define NO_LINK UINT32_MAX
 
 /* Objects differ in cost, but a box test and a simple object test cost
  * about the same; small leaves suit scenes of simple shapes. */
@@ -133,6 +140,8 @@ void scene_geometry_free(scene_geometry *g)
     light_buffer_free(g->eye_buffer);
     free(g->eye_distances);
     free(g->bounded_of_rank);
+    free(g->pair_parent);
+    free(g->entry_leaf);
     free(g);
 }
 
@@ -239,12 +248,39 @@ static int sort_objects(scene *s, scene_geometry *g, bbox *boxes, const world_op
     return 0;
 }
 
+/* search_upward's links: each pair node's parent, each entry's leaf. */
+static int link_pairs(scene_geometry *g, int pair_count)
+{
+    int p, c;
+    uint32_t i;
+    g->pair_parent = rl_malloc_array((size_t)(pair_count > 0 ? pair_count : 1), sizeof *g->pair_parent);
+    g->entry_leaf = rl_malloc_array((size_t)(g->bounded_count > 0 ? g->bounded_count : 1), sizeof *g->entry_leaf);
+    if (!g->pair_parent || !g->entry_leaf)
+        return -1;
+    for (p = 0; p < pair_count; p++)
+        g->pair_parent[p] = NO_LINK;
+    for (i = 0; i < (uint32_t)g->bounded_count; i++)
+        g->entry_leaf[i] = NO_LINK;
+    for (p = 0; p < pair_count; p++) {
+        for (c = 0; c < 2; c++) {
+            const bvh_child child = g->pairs[p].child[c];
+            uint32_t link = (uint32_t)p << 1 | (uint32_t)c;
+            if (child.count == 0)
+                g->pair_parent[child.first] = link;
+            for (i = child.first; i < child.first + child.count; i++)
+                g->entry_leaf[i] = link;
+        }
+    }
+    return 0;
+}
+
 /* The flattened hierarchy, with the bounded entries put in its leaf order. */
 static int adopt_hierarchy(scene_geometry *g, const bvh *tree)
 {
     world_entry *ordered = rl_malloc_array((size_t)(g->bounded_count > 0 ? g->bounded_count : 1), sizeof *ordered);
     int i;
-    if (!ordered || bvh_make_pairs(tree, &g->pairs, &g->root) != 0) {
+    if (!ordered || bvh_make_pairs(tree, &g->pairs, &g->root) != 0 ||
+        link_pairs(g, tree->node_count > 0 ? (tree->node_count - 1) / 2 : 0) != 0) {
         free(ordered);
         return -1;
     }
@@ -606,20 +642,14 @@ static int enters_root(const scene_geometry *g, const bvh_ray *br, double tmin, 
 }
 
 /* Near child first, skipping subtrees that start beyond the nearest hit so
- * far: the order of bvh_traverse, on the pair nodes. */
-static void search_hierarchy(const scene_geometry *g, world_search *ws, double tmin, double *tmax)
+ * far: the order of bvh_traverse, on the pair nodes, from `at`, which the
+ * ray enters at `entry`. */
+static inline void search_subtree(const scene_geometry *g, world_search *ws, const bvh_pair_ray *ray_data,
+                                  bvh_child at, double entry, double tmin, double *tmax)
 {
+    const bvh_pair_ray pr = *ray_data; /* a local copy stays in registers */
     bvh_pending_child stack[BVH_STACK_SIZE];
-    bvh_ray br;
-    bvh_pair_ray pr;
-    bvh_child at;
-    double entry;
     int top = 0;
-    bvh_ray_init(&br, ws->r);
-    if (!enters_root(g, &br, tmin, *tmax, &entry))
-        return;
-    bvh_pair_ray_init(&pr, &br);
-    at = g->root.child;
     for (;;) {
         if (entry <= *tmax) {
             if (at.count > 0) {
@@ -649,6 +679,50 @@ static void search_hierarchy(const scene_geometry *g, world_search *ws, double t
             return;
         at = stack[--top].child;
         entry = stack[top].entry;
+    }
+}
+
+static void search_hierarchy(const scene_geometry *g, world_search *ws, double tmin, double *tmax)
+{
+    bvh_ray br;
+    bvh_pair_ray pr;
+    double entry;
+    bvh_ray_init(&br, ws->r);
+    if (!enters_root(g, &br, tmin, *tmax, &entry))
+        return;
+    bvh_pair_ray_init(&pr, &br);
+    search_subtree(g, ws, &pr, g->root.child, entry, tmin, tmax);
+}
+
+/* The hierarchy from the leaf of the entry a ray leaves, upwards
+ * (docs/geometry.md, "Rays that leave an object"): the leaf's entries,
+ * then at each pair node on the way to the root the child not come from,
+ * near child first below it. Every entry is in the leaf or below one of
+ * those children, so the nearest hit is the one search_hierarchy finds
+ * (ties go to the lower rank whatever the order, consider_hit); the
+ * walks down from the root to the leaf, two box tests a level, are
+ * saved. */
+static void search_upward(const scene_geometry *g, world_search *ws, uint32_t link, double tmin, double *tmax)
+{
+    bvh_ray br;
+    bvh_pair_ray pr;
+    uint32_t pair = link >> 1;
+    int slot = (int)(link & 1u);
+    const bvh_child leaf = g->pairs[pair].child[slot];
+    const world_entry *e = &g->bounded[leaf.first], *end = e + leaf.count;
+    for (; e < end; e++)
+        consider_entry(ws, e, tmin, tmax);
+    bvh_ray_init(&br, ws->r);
+    bvh_pair_ray_init(&pr, &br);
+    for (;;) {
+        const bvh_pair_node *n = &g->pairs[pair];
+        double entry;
+        if (bvh_pair_hits_child(&pr, &n->bounds[0][0][0], 1 - slot, tmin, *tmax, &entry))
+            search_subtree(g, ws, &pr, n->child[1 - slot], entry, tmin, tmax);
+        if ((link = g->pair_parent[pair]) == NO_LINK)
+            return;
+        pair = link >> 1;
+        slot = (int)(link & 1u);
     }
 }
 
@@ -752,6 +826,25 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
  * hit lies in its object's box). Only the unbounded objects can be nearer.
  * A ray from outside the ball, or that misses the sphere, has the whole
  * search. */
+/* scene_intersect(s, r, 0, infinity) for a ray that leaves bounded entry
+ * `index`: the unbounded objects, then the hierarchy from the entry's leaf
+ * up. */
+static int intersect_leaving(const scene *s, const ray *r, int index, hit *out, geom_ctx *ctx)
+{
+    const scene_geometry *g = s->geometry;
+    world_search ws;
+    double tmax = INFINITY;
+    uint32_t link;
+    int i;
+    if (!g->entry_leaf || (link = g->entry_leaf[index]) == NO_LINK)
+        return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
+    search_start(&ws, r, ctx);
+    for (i = 0; i < g->unbounded_count; i++)
+        consider_entry(&ws, &g->unbounded[i], 0.0, &tmax);
+    search_upward(g, &ws, link, 0.0, &tmax);
+    return search_result(&ws, out);
+}
+
 int scene_intersect_near(const scene *s, const ray *r, int near_rank, hit *out, geom_ctx *ctx)
 {
     const scene_geometry *g = s->geometry;
@@ -759,14 +852,17 @@ int scene_intersect_near(const scene *s, const ray *r, int near_rank, hit *out, 
     world_search ws;
     double tmax = INFINITY, t, reach, limit;
     vec3 oc;
-    int i;
+    int i, index;
     if (!g || !g->bounded_of_rank || near_rank < 0 || near_rank >= g->rank_count ||
-        g->bounded_of_rank[near_rank] < 0 || !(e = &g->bounded[g->bounded_of_rank[near_rank]])->alone)
+        (index = g->bounded_of_rank[near_rank]) < 0)
         return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
+    e = &g->bounded[index];
+    if (!e->alone)
+        return intersect_leaving(s, r, index, out, ctx);
     oc = vec3_sub(r->origin, e->vector);
     reach = e->scalar + g->alone_margin;
     if (!(vec3_dot(oc, oc) <= reach * reach) || !entry_hits_plain(e, r, 0.0, INFINITY, &t, ctx))
-        return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
+        return intersect_leaving(s, r, index, out, ctx);
     search_start(&ws, r, ctx);
     for (i = 0; i < g->unbounded_count; i++)
         consider_entry(&ws, &g->unbounded[i], 0.0, &tmax);

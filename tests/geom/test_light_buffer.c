@@ -546,12 +546,6 @@ START_TEST(test_soft_shadow_shaft_reaches_the_rim)
 }
 END_TEST
 
-static int same_hit(const hit *a, const hit *b)
-{
-    return a->t == b->t && a->object == b->object && a->part == b->part && a->u == b->u && a->v == b->v &&
-           a->flipped == b->flipped;
-}
-
 /* Camera rays: the nearest hit through the eye's buffer is
  * scene_intersect's, bit for bit (ties to the earlier object included:
  * coincident spheres), for eyes outside, among and inside the objects, at

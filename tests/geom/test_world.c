@@ -17,6 +17,7 @@
 #include "geom/triangle.h"
 #include "geom/trianglelist.h"
 #include "geom/world.h"
+#include "shade/lighting.h"
 #include "support.h"
 
 /* ---- a hash-based generator: no rand(), same numbers everywhere ---------- */
@@ -224,6 +225,65 @@ END_TEST
 
 /* Of two identical spheres the one written first is hit, whatever the
  * order the hierarchy visits them in. */
+/* Is object `rank` a sphere the next one duplicates (mixed_scene's ties)? */
+static int is_first_twin(const scene *s, int rank)
+{
+    const sphere_shape *a, *b;
+    if (rank + 1 >= s->object_count || s->objects[rank]->ops->kind != SHAPE_SPHERE ||
+        s->objects[rank + 1]->ops->kind != SHAPE_SPHERE)
+        return 0;
+    a = (const sphere_shape *)s->objects[rank];
+    b = (const sphere_shape *)s->objects[rank + 1];
+    return a->radius == b->radius && a->centre.x == b->centre.x && a->centre.y == b->centre.y &&
+           a->centre.z == b->centre.z;
+}
+
+/* Rays that leave an object, as the tracer spawns them (from the hit
+ * point, offset off the surface, reflected or in any direction), with the
+ * object's rank as the hint: scene_intersect_near walks the hierarchy up
+ * from the object's leaf, and finds scene_intersect's hit bit for bit, rank
+ * included (the exact ties of the duplicate spheres among them), for every
+ * kind of object the mixed scene holds. */
+START_TEST(test_rays_leaving_objects_match_the_whole_search)
+{
+    scene *s = mixed_scene();
+    geom_ctx ctx;
+    draw d = {29, 0};
+    int i, rays = (int)test_trials(20000, 1000), left = 0, hits = 0, ties = 0;
+    geom_ctx_init(&ctx);
+    prepare(s, 1);
+    for (i = 0; i < rays; i++) {
+        ray first, leaving;
+        hit h, a, b;
+        vec3 point, normal;
+        int found_a, found_b;
+        first.origin = next_in_cube(&d, 30.0);
+        first.direction = vec3_sub(next_in_cube(&d, 20.0), first.origin);
+        if (!scene_intersect(s, &first, 0.0, INFINITY, &h, &ctx) || h.object->ops->kind == SHAPE_PLANE ||
+            h.object->inverted)
+            continue; /* only objects of the hierarchy */
+        hit_surface(&h, &first, &point, &normal);
+        leaving.direction = i % 2 ? vec3_normalize(next_in_cube(&d, 1.0)) : reflect_direction(first.direction, normal);
+        leaving.origin = offset_ray_origin(point, normal, leaving.direction, hit_point_error(&h, &first, point));
+        found_a = scene_intersect_near(s, &leaving, h.rank, &a, &ctx);
+        found_b = scene_intersect(s, &leaving, 0.0, INFINITY, &b, &ctx);
+        left++;
+        if (!(found_a == found_b && (!found_a || (same_hit(&a, &b) && a.rank == b.rank))))
+            ck_abort_msg("ray %d leaving line %d: upwards %d at %.17g (line %d), whole search %d at %.17g (line %d)",
+                         i, h.object->loc.line, found_a, found_a ? a.t : 0.0, found_a ? a.object->loc.line : 0,
+                         found_b, found_b ? b.t : 0.0, found_b ? b.object->loc.line : 0);
+        if (found_a && a.object->ops->kind != SHAPE_PLANE && !a.object->inverted)
+            hits++; /* an object of the hierarchy */
+        if (found_a && is_first_twin(s, a.rank))
+            ties++;
+    }
+    ck_assert_msg(left > rays / 4 && hits > left / 10 && ties > 0,
+                  "%d rays left objects, %d met another, %d at a tie: the test is too weak", left, hits, ties);
+    geom_ctx_free(&ctx);
+    scene_free(s);
+}
+END_TEST
+
 START_TEST(test_ties_go_to_the_earlier_object)
 {
     int use_hierarchy;
@@ -626,6 +686,7 @@ Suite *suite_world(void)
     tcase_add_test(tc, test_without_hierarchy_every_object_is_tested);
     tcase_add_test(tc, test_hierarchy_matches_linear_search);
     tcase_add_test(tc, test_ties_go_to_the_earlier_object);
+    tcase_add_test(tc, test_rays_leaving_objects_match_the_whole_search);
     tcase_add_test(tc, test_plain_spheres_match_object_intersect);
     tcase_add_loop_test(tc, test_transmission_matches_every_object, 0, 3);
     tcase_add_test(tc, test_unbounded_objects_are_found_beside_the_hierarchy);
