@@ -412,8 +412,10 @@ void light_buffer_free(light_buffer *lb)
     free(lb);
 }
 
-/* The cell of direction w from the light. */
-static const uint32_t *items_in_direction(const light_buffer *lb, vec3 w, uint32_t *count)
+/* The cell of direction w from the light. Inline into both lookups: the
+ * call cost each shadow and camera ray about 15 instructions
+ * (docs/performance.md, "The fifth round"). */
+static inline const uint32_t *items_in_direction(const light_buffer *lb, vec3 w, uint32_t *count)
 {
     double x = fabs(w.x), y = fabs(w.y), z = fabs(w.z), along, u, v, inverse;
     const face_window *window;
