@@ -157,8 +157,11 @@ static rgb local_light(render_ctx *ctx, const pending_ray *pr, const shading_poi
     return local;
 }
 
-static void spawn(render_ctx *ctx, const pending_ray *parent, const shading_point *sp, vec3 direction, rgb weight,
-                  uint64_t kind, unsigned long long *counter)
+/* Inline (a hint gcc's link-time inliner takes): out of line it cost the
+ * sphere grid 12 million instructions (docs/performance.md, "The fifth
+ * round"). */
+static inline void spawn(render_ctx *ctx, const pending_ray *parent, const shading_point *sp, vec3 direction,
+                         rgb weight, uint64_t kind, unsigned long long *counter)
 {
     pending_ray child;
     if (rgb_max_component(weight) < ctx->settings.weight_cutoff) {
