@@ -634,6 +634,16 @@ static void search_unprepared(const scene *s, world_search *ws, double tmin, dou
     }
 }
 
+/* The unbounded objects, one by one: tested first, beside the hierarchy or
+ * a cell (a floor plane found early prunes much of the hierarchy for the
+ * rays that go down). */
+static inline void search_unbounded(const scene_geometry *g, world_search *ws, double tmin, double *tmax)
+{
+    int i;
+    for (i = 0; i < g->unbounded_count; i++)
+        consider_entry(ws, &g->unbounded[i], tmin, tmax);
+}
+
 /* Does the ray meet the root's box? */
 static int enters_root(const scene_geometry *g, const bvh_ray *br, double tmin, double tmax, double *entry)
 {
@@ -790,13 +800,11 @@ int scene_intersect_from_eye(const scene *s, const ray *r, hit *out, geom_ctx *c
     world_search ws;
     double tmax = INFINITY;
     uint32_t count;
-    int i;
     if (!g || !g->eye_buffer || r->origin.x != g->eye.x || r->origin.y != g->eye.y || r->origin.z != g->eye.z ||
         !(items = light_buffer_items_along(g->eye_buffer, r->direction, &count)))
         return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
     search_start(&ws, r, ctx);
-    for (i = 0; i < g->unbounded_count; i++)
-        consider_entry(&ws, &g->unbounded[i], 0.0, &tmax);
+    search_unbounded(g, &ws, 0.0, &tmax);
     search_cell(g, &ws, items, count, &tmax);
     return search_result(&ws, out);
 }
@@ -805,27 +813,16 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
 {
     const scene_geometry *g = s->geometry;
     world_search ws;
-    int i;
     search_start(&ws, r, ctx);
     if (!g) {
         search_unprepared(s, &ws, tmin, &tmax);
     } else {
-        /* Unbounded objects first: a floor plane found early prunes much
-         * of the hierarchy for the rays that go down. */
-        for (i = 0; i < g->unbounded_count; i++)
-            consider_entry(&ws, &g->unbounded[i], tmin, &tmax);
+        search_unbounded(g, &ws, tmin, &tmax);
         search_hierarchy(g, &ws, tmin, &tmax);
     }
     return search_result(&ws, out);
 }
 
-/* 4.4.9, 4.4.10: a ray that starts within an alone sphere's ball (refracted
- * into it, or reflected inside it) and meets the sphere meets nothing
- * bounded before that: every point of the ray up to the sphere lies in the
- * ball, widened by the margin, which no other bounded box comes near (a
- * hit lies in its object's box). Only the unbounded objects can be nearer.
- * A ray from outside the ball, or that misses the sphere, has the whole
- * search. */
 /* scene_intersect(s, r, 0, infinity) for a ray that leaves bounded entry
  * `index`: the unbounded objects, then the hierarchy from the entry's leaf
  * up. */
@@ -835,16 +832,21 @@ static int intersect_leaving(const scene *s, const ray *r, int index, hit *out, 
     world_search ws;
     double tmax = INFINITY;
     uint32_t link;
-    int i;
     if (!g->entry_leaf || (link = g->entry_leaf[index]) == NO_LINK)
         return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
     search_start(&ws, r, ctx);
-    for (i = 0; i < g->unbounded_count; i++)
-        consider_entry(&ws, &g->unbounded[i], 0.0, &tmax);
+    search_unbounded(g, &ws, 0.0, &tmax);
     search_upward(g, &ws, link, 0.0, &tmax);
     return search_result(&ws, out);
 }
 
+/* 4.4.9, 4.4.10: a ray that starts within an alone sphere's ball (refracted
+ * into it, or reflected inside it) and meets the sphere meets nothing
+ * bounded before that: every point of the ray up to the sphere lies in the
+ * ball, widened by the margin, which no other bounded box comes near (a
+ * hit lies in its object's box). Only the unbounded objects can be nearer.
+ * A ray from outside the ball, or that misses the sphere, and a ray that
+ * leaves any other bounded object, search from the object's leaf up. */
 int scene_intersect_near(const scene *s, const ray *r, int near_rank, hit *out, geom_ctx *ctx)
 {
     const scene_geometry *g = s->geometry;
@@ -852,7 +854,7 @@ int scene_intersect_near(const scene *s, const ray *r, int near_rank, hit *out, 
     world_search ws;
     double tmax = INFINITY, t, reach, limit;
     vec3 oc;
-    int i, index;
+    int index;
     if (!g || !g->bounded_of_rank || near_rank < 0 || near_rank >= g->rank_count ||
         (index = g->bounded_of_rank[near_rank]) < 0)
         return scene_intersect(s, r, 0.0, INFINITY, out, ctx);
@@ -864,8 +866,7 @@ int scene_intersect_near(const scene *s, const ray *r, int near_rank, hit *out, 
     if (!(vec3_dot(oc, oc) <= reach * reach) || !entry_hits_plain(e, r, 0.0, INFINITY, &t, ctx))
         return intersect_leaving(s, r, index, out, ctx);
     search_start(&ws, r, ctx);
-    for (i = 0; i < g->unbounded_count; i++)
-        consider_entry(&ws, &g->unbounded[i], 0.0, &tmax);
+    search_unbounded(g, &ws, 0.0, &tmax);
     /* consider_entry's test of the sphere up to `limit` finds t exactly
      * when t < limit: its nearest root after 0, already found */
     limit = ws.found ? fp_next_up(tmax) : tmax;

@@ -36,10 +36,12 @@ int scene_intersect(const scene *s, const ray *r, double tmin, double tmax, hit 
  * cells list what a ray in each direction may meet. */
 int scene_intersect_from_eye(const scene *s, const ray *r, hit *out, geom_ctx *ctx);
 
-/* scene_intersect(s, r, 0, infinity, out, ctx), bit for bit, for a ray
- * that leaves the surface of the object of rank near_rank (its place in
- * the file; -1: none): a ray inside a glass sphere that nothing else comes
- * near meets the sphere or an unbounded object, without the hierarchy. */
+/* scene_intersect(s, r, 0, infinity, out, ctx) for a ray that leaves the
+ * surface of the object of rank near_rank (its place in the file; -1:
+ * none): a ray inside a glass sphere that nothing else comes near meets the
+ * sphere or an unbounded object, without the hierarchy; a ray that leaves
+ * another bounded object searches the hierarchy from that object's leaf up
+ * (docs/geometry.md, "Rays that leave an object": the same hit). */
 int scene_intersect_near(const scene *s, const ray *r, int near_rank, hit *out, geom_ctx *ctx);
 
 /* For shadow rays (4.9.1, 4.4.9): the light that passes between tmin and

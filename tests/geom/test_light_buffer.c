@@ -608,9 +608,9 @@ END_TEST
 /* Rays from inside glass spheres (refracted into them, reflected inside)
  * with the sphere's rank as the hint: scene_intersect's hit, bit for bit,
  * rank included, at several scales; for a glass sphere alone, one that
- * another sphere overlaps and one that a box comes near (both searched in
- * full), one a plane cuts (the plane can be nearer), and rays from just
- * outside. Two of the four are alone. */
+ * another sphere overlaps and one that a box comes near (both searched
+ * from their leaf up), one a plane cuts (the plane can be nearer), and rays
+ * from just outside. Two of the four are alone. */
 START_TEST(test_rays_near_glass_spheres_match_the_hierarchy)
 {
     static const double scales[] = {1.0, 1e-120, 1e120, 1e-4};
