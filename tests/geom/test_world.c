@@ -223,8 +223,6 @@ START_TEST(test_hierarchy_matches_linear_search)
 }
 END_TEST
 
-/* Of two identical spheres the one written first is hit, whatever the
- * order the hierarchy visits them in. */
 /* Is object `rank` a sphere the next one duplicates (mixed_scene's ties)? */
 static int is_first_twin(const scene *s, int rank)
 {
@@ -284,6 +282,8 @@ START_TEST(test_rays_leaving_objects_match_the_whole_search)
 }
 END_TEST
 
+/* Of two identical spheres the one written first is hit, whatever the
+ * order the hierarchy visits them in. */
 START_TEST(test_ties_go_to_the_earlier_object)
 {
     int use_hierarchy;
