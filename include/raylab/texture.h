@@ -209,4 +209,11 @@ static inline int texture_filters(const texture *t)
  * or -1 when it is not one (highlight_power then uses pow). */
 int highlight_whole_power(double n);
 
+/* The texture's phongsize as highlight_whole_power gives it, from the
+ * cache when prepared. */
+static inline int texture_whole_power(const texture *t)
+{
+    return t->prepared ? t->prepared_power : highlight_whole_power(t->phongsize);
+}
+
 #endif

@@ -5,11 +5,10 @@
 
 #include "util/fp.h"
 
-double lambert_term(vec3 normal, vec3 to_light)
-{
-    double c = vec3_dot(normal, to_light);
-    return c > 0.0 ? c : 0.0;
-}
+/* max(0, N.L), from N.L */
+static double lambert_of(double nl) { return nl > 0.0 ? nl : 0.0; }
+
+double lambert_term(vec3 normal, vec3 to_light) { return lambert_of(vec3_dot(normal, to_light)); }
 
 /* c^n for the highlight, 0 < c <= 1: for a whole n up to 4096 (4.4.8's
  * typical 1 to 100 and the default 10, and far beyond) by repeated squaring, a dozen
@@ -64,9 +63,9 @@ rgb light_contribution(const texture *t, rgb color, vec3 normal, vec3 to_light, 
     rgb arriving = rgb_mul(light_color, transmission);
     /* lambert_term and phong_term, sharing N.L and the prepared exponent */
     double nl = vec3_dot(normal, to_light);
-    double diffuse = t->diffuse * (nl > 0.0 ? nl : 0.0);
-    int whole = t->prepared ? t->prepared_power : highlight_whole_power(t->phongsize);
-    double highlight = t->phong > 0.0 ? t->phong * phong_with(nl, normal, to_light, to_eye, whole, t->phongsize) : 0.0;
+    double diffuse = t->diffuse * lambert_of(nl);
+    double highlight =
+        t->phong > 0.0 ? t->phong * phong_with(nl, normal, to_light, to_eye, texture_whole_power(t), t->phongsize) : 0.0;
     rgb result = filtered_local(t, rgb_scale(rgb_mul(color, arriving), diffuse));
     return rgb_add_scaled(result, arriving, highlight);
 }
