@@ -23,6 +23,8 @@ option(RAYLAB_FUZZ "Build the libFuzzer harnesses in tools/fuzz (needs clang)" O
 option(RAYLAB_LTO "Link-time optimisation in Release builds, where the compiler supports it" ON)
 set(RAYLAB_PLATFORM auto CACHE STRING "The platform layer (docs/portability.md): auto, posix or iso")
 set_property(CACHE RAYLAB_PLATFORM PROPERTY STRINGS auto posix iso)
+set(RAYLAB_MARCH auto CACHE STRING
+    "The instruction set (docs/portability.md): auto, none, or a value for -march such as x86-64-v3")
 
 # Everything under src/ but src/platform/posix.c and the X11 and SDL displays
 # is ISO C99 and sees only the standard headers. The platform layer is POSIX
@@ -62,6 +64,37 @@ int main(void) { return 0; }" RAYLAB_DOUBLES_AS_DOUBLES)
 if(NOT RAYLAB_DOUBLES_AS_DOUBLES)
   message(WARNING "This compiler evaluates doubles in a wider format (FLT_EVAL_METHOD != 0, e.g. the x87): "
                   "renders will not be the same bytes as elsewhere. On 32-bit x86 add -msse2 -mfpmath=sse.")
+endif()
+# The instruction set (docs/portability.md, "The instruction set"). auto:
+# on a native x86-64 build whose machine runs x86-64-v3 (AVX2, 2013 on),
+# -march=x86-64-v3, whose three-operand forms need fewer register copies
+# (10 % fewer instructions on the sphere grid, the same pictures: no
+# contraction and no fast-math, so every operation rounds as before); none:
+# the compiler's default, a binary for any machine of the architecture.
+set(raylab_march "")
+if(RAYLAB_MARCH STREQUAL "auto")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_SIZEOF_VOID_P EQUAL 8
+     AND NOT CMAKE_CROSSCOMPILING AND NOT CMAKE_C_FLAGS MATCHES "-march=|-m32")
+    include(CheckCSourceRuns)
+    set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
+    check_c_source_runs("int main(void)
+{
+    __builtin_cpu_init();
+    return !(__builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") &&
+             __builtin_cpu_supports(\"bmi\") && __builtin_cpu_supports(\"bmi2\"));
+}" RAYLAB_MACHINE_RUNS_X86_64_V3)
+    unset(CMAKE_REQUIRED_FLAGS)
+    if(RAYLAB_MACHINE_RUNS_X86_64_V3)
+      set(raylab_march x86-64-v3)
+    endif()
+  endif()
+elseif(NOT RAYLAB_MARCH STREQUAL "none" AND NOT RAYLAB_MARCH STREQUAL "")
+  set(raylab_march "${RAYLAB_MARCH}")
+endif()
+if(raylab_march)
+  message(STATUS "RayLab instruction set: -march=${raylab_march}")
+else()
+  message(STATUS "RayLab instruction set: the compiler's default")
 endif()
 if(RAYLAB_PLATFORM_USED STREQUAL "iso")
   # The live displays are POSIX programs (poll, dlopen): only the null one.
@@ -122,6 +155,10 @@ function(raylab_target_options target)
   endif()
   # 64-bit file offsets on 32-bit systems (glibc): an image may pass 2 GB.
   target_compile_definitions(${target} PRIVATE _FILE_OFFSET_BITS=64)
+  if(raylab_march)
+    target_compile_options(${target} PRIVATE -march=${raylab_march})
+    target_link_options(${target} PRIVATE -march=${raylab_march})
+  endif()
 endfunction()
 
 # Tests and tools may use POSIX (pipes, temporary files, fork); the program
