@@ -45,8 +45,14 @@ static int sphere_crossings(const object *o, const ray *r, crossing_list *out, g
 static vec3 sphere_surface_along(const object *o, const hit *h, const ray *r, vec3 *radial)
 {
     const sphere_shape *s = (const sphere_shape *)o;
-    ray local = ray_to_local(o, r);
-    *radial = vec3_normalize(vec3_sub(ray_at(&local, h->t), s->centre));
+    vec3 at; /* the hit in the sphere's space (no copy of the ray when untransformed) */
+    if (o->xf.is_identity) {
+        at = ray_at(r, h->t);
+    } else {
+        ray local = ray_to_local(o, r);
+        at = ray_at(&local, h->t);
+    }
+    *radial = vec3_normalize(vec3_sub(at, s->centre));
     if (radial->x == 0.0 && radial->y == 0.0 && radial->z == 0.0)
         return ray_at(r, h->t);
     return point_to_world(o, vec3_add_scaled(s->centre, *radial, s->radius));
