@@ -65,7 +65,7 @@ if(NOT RAYLAB_DOUBLES_AS_DOUBLES)
   message(WARNING "This compiler evaluates doubles in a wider format (FLT_EVAL_METHOD != 0, e.g. the x87): "
                   "renders will not be the same bytes as elsewhere. On 32-bit x86 add -msse2 -mfpmath=sse.")
 endif()
-# The instruction set (docs/portability.md, "The instruction set"). auto:
+# The instruction set (docs/portability.md, "Floating point"). auto:
 # on a native x86-64 build whose machine runs x86-64-v3 (AVX2, 2013 on),
 # -march=x86-64-v3, whose three-operand forms need fewer register copies
 # (10 % fewer instructions on the sphere grid, the same pictures: no
@@ -89,6 +89,14 @@ if(RAYLAB_MARCH STREQUAL "auto")
     endif()
   endif()
 elseif(NOT RAYLAB_MARCH STREQUAL "none" AND NOT RAYLAB_MARCH STREQUAL "")
+  include(CheckCCompilerFlag)
+  # (a result for each value: the check's answer is cached)
+  string(MAKE_C_IDENTIFIER "RAYLAB_COMPILER_TAKES_MARCH_${RAYLAB_MARCH}" raylab_march_check)
+  check_c_compiler_flag("-march=${RAYLAB_MARCH}" ${raylab_march_check})
+  if(NOT ${raylab_march_check})
+    message(FATAL_ERROR "RAYLAB_MARCH: the compiler does not accept -march=${RAYLAB_MARCH} "
+                        "(use auto, none, or a value the compiler knows, such as x86-64-v3)")
+  endif()
   set(raylab_march "${RAYLAB_MARCH}")
 endif()
 if(raylab_march)
