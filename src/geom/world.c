@@ -53,6 +53,10 @@ struct scene_geometry {
     int bounded_count;
     world_entry *unbounded; /* tested one by one */
     int unbounded_count;
+    /* Every unbounded entry is a plain plane whose every surface casts an
+     * opaque shadow (a floor): a shadow ray tests them in a loop of its own
+     * (transmit_unbounded). */
+    int unbounded_blocking_planes;
     bvh_pair_node *pairs;
     bvh_root root;
     /* Two or more objects let filtered light through: shadow rays then meet
@@ -301,6 +305,9 @@ static void count_filters(scene_geometry *g)
     for (i = 0; i < g->unbounded_count; i++)
         filtering += g->unbounded[i].shadow == SHADOW_FILTERS;
     g->ordered_shadows = filtering >= 2;
+    g->unbounded_blocking_planes = 1;
+    for (i = 0; i < g->unbounded_count; i++)
+        g->unbounded_blocking_planes &= g->unbounded[i].test == ENTRY_PLANE && g->unbounded[i].shadow == SHADOW_BLOCKS;
 }
 
 /* Each bounded entry's box, beside the entries (for the buffers' box tests). */
@@ -1080,6 +1087,20 @@ static inline void transmission_start(transmission_search *ts, const ray *r, dou
 static inline int transmit_unbounded(const scene_geometry *g, transmission_search *ts)
 {
     int i;
+    if (g->unbounded_blocking_planes) {
+        /* blocks() of each plane, without filter_through_entry's dispatch */
+        for (i = 0; i < g->unbounded_count; i++) {
+            const world_entry *e = &g->unbounded[i];
+            double t;
+            ts->ctx->tests[SHAPE_PLANE]++;
+            if (plane_ray_hit(e->vector, e->scalar, ts->r->origin, ts->r->direction, ts->tmin, ts->tmax, &t)) {
+                ts->through = rgb_make(0.0, 0.0, 0.0);
+                ts->black = 1;
+                return 1;
+            }
+        }
+        return 0;
+    }
     for (i = 0; i < g->unbounded_count && !ts->black; i++)
         filter_through_entry(ts, &g->unbounded[i]);
     return ts->black;

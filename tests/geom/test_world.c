@@ -366,9 +366,9 @@ static const texture *owned_texture(scene *s, rgb filter)
 }
 
 /* Opaque and noshadow objects of every kind, plain and transformed spheres,
- * a Csg of an opaque and a noshadow sphere, a mesh, a floor, and
- * `filtering` transparent spheres. */
-static scene *shadow_scene(int filtering)
+ * a Csg of an opaque and a noshadow sphere, a mesh, a floor (transparent
+ * when glass_floor), and `filtering` transparent spheres. */
+static scene *shadow_scene(int filtering, int glass_floor)
 {
     scene *s = scene_new("shadows.rl");
     const texture *opaque = owned_texture(s, rgb_make(0, 0, 0));
@@ -413,7 +413,7 @@ static scene *shadow_scene(int filtering)
     }
     ck_assert_int_eq(scene_add_top_level(s, csg), 0);
     o = add(s, plane_new(vec3_make(0, 0, 1), -16.0), line++);
-    o->texture = opaque;
+    o->texture = glass_floor ? glass[2] : opaque;
     for (i = 0; i < filtering; i++) {
         o = add(s, sphere_new(vec3_make(-4.0 + 4.0 * i, 0, 0), 3.0), line++);
         o->texture = glass[i];
@@ -425,11 +425,14 @@ static scene *shadow_scene(int filtering)
  * objects without the world: each object's surfaces one by one, in file
  * order): with at most one object that filters light, exactly (the product
  * is that object's alone); with three, up to the rounding of a product of
- * a different order. Every run of the same ray gives the same bits. */
+ * a different order. Every run of the same ray gives the same bits. Runs 0
+ * to 2 have 0, 1 and 3 glass spheres over an opaque floor (the world's own
+ * loop over unbounded planes that block); run 3 a glass floor and no glass
+ * sphere (the loop over every kind of unbounded object). */
 START_TEST(test_transmission_matches_every_object)
 {
-    int filtering = _i == 0 ? 0 : _i == 1 ? 1 : 3;
-    scene *with = shadow_scene(filtering), *without = shadow_scene(filtering);
+    int glass_floor = _i == 3, spheres = _i == 1 ? 1 : _i == 2 ? 3 : 0, filtering = spheres + glass_floor;
+    scene *with = shadow_scene(spheres, glass_floor), *without = shadow_scene(spheres, glass_floor);
     geom_ctx ctx;
     draw d = {19, 0};
     int i, black = 0, tinted = 0, clear = 0, rays = (int)test_trials(20000, 2000);
@@ -688,7 +691,7 @@ Suite *suite_world(void)
     tcase_add_test(tc, test_ties_go_to_the_earlier_object);
     tcase_add_test(tc, test_rays_leaving_objects_match_the_whole_search);
     tcase_add_test(tc, test_plain_spheres_match_object_intersect);
-    tcase_add_loop_test(tc, test_transmission_matches_every_object, 0, 3);
+    tcase_add_loop_test(tc, test_transmission_matches_every_object, 0, 4);
     tcase_add_test(tc, test_unbounded_objects_are_found_beside_the_hierarchy);
     tcase_add_test(tc, test_user_bounding_volumes);
     tcase_add_test(tc, test_degenerate_objects_are_left_out_with_a_warning);
