@@ -53,10 +53,10 @@ struct scene_geometry {
     int bounded_count;
     world_entry *unbounded; /* tested one by one */
     int unbounded_count;
-    /* Every unbounded entry is a plain plane whose every surface casts an
-     * opaque shadow (a floor): a shadow ray tests them in a loop of its own
-     * (transmit_unbounded). */
-    int unbounded_blocking_planes;
+    /* Every unbounded entry is a plain plane (a floor): the searches test
+     * them in a loop of their own (search_unbounded); and every one casts
+     * an opaque shadow: so do shadow rays (transmit_unbounded). */
+    int unbounded_plain_planes, unbounded_blocking_planes;
     bvh_pair_node *pairs;
     bvh_root root;
     /* Two or more objects let filtered light through: shadow rays then meet
@@ -305,9 +305,11 @@ static void count_filters(scene_geometry *g)
     for (i = 0; i < g->unbounded_count; i++)
         filtering += g->unbounded[i].shadow == SHADOW_FILTERS;
     g->ordered_shadows = filtering >= 2;
-    g->unbounded_blocking_planes = 1;
-    for (i = 0; i < g->unbounded_count; i++)
+    g->unbounded_plain_planes = g->unbounded_blocking_planes = 1;
+    for (i = 0; i < g->unbounded_count; i++) {
+        g->unbounded_plain_planes &= g->unbounded[i].test == ENTRY_PLANE;
         g->unbounded_blocking_planes &= g->unbounded[i].test == ENTRY_PLANE && g->unbounded[i].shadow == SHADOW_BLOCKS;
+    }
 }
 
 /* Each bounded entry's box, beside the entries (for the buffers' box tests). */
@@ -620,9 +622,16 @@ static inline void consider_hit(world_search *ws, const world_entry *e, const hi
     *tmax = h->t;
 }
 
+/* The bound of the next entry's test: the nearest hit so far, widened by
+ * an ulp for the ties (consider_hit). */
+static inline double search_limit(const world_search *ws, double tmax)
+{
+    return ws->found ? fp_next_up(tmax) : tmax;
+}
+
 static inline void consider_entry(world_search *ws, const world_entry *e, double tmin, double *tmax)
 {
-    double limit = ws->found ? fp_next_up(*tmax) : *tmax;
+    double limit = search_limit(ws, *tmax);
     hit h;
     if (entry_intersect(e, ws->r, tmin, limit, &h, ws->ctx))
         consider_hit(ws, e, &h, tmax);
@@ -647,6 +656,22 @@ static void search_unprepared(const scene *s, world_search *ws, double tmin, dou
 static inline void search_unbounded(const scene_geometry *g, world_search *ws, double tmin, double *tmax)
 {
     int i;
+    if (g->unbounded_plain_planes) {
+        /* consider_entry of each plane, without its dispatch (its bound
+         * too: as the unbounded entries come first, in file order, a tie
+         * among them goes to the first with or without the ulp) */
+        for (i = 0; i < g->unbounded_count; i++) {
+            const world_entry *e = &g->unbounded[i];
+            double t;
+            ws->ctx->tests[SHAPE_PLANE]++;
+            if (plane_ray_hit(e->vector, e->scalar, ws->r->origin, ws->r->direction, tmin, search_limit(ws, *tmax),
+                              &t)) {
+                hit h = hit_make(e->object, t, 0);
+                consider_hit(ws, e, &h, tmax);
+            }
+        }
+        return;
+    }
     for (i = 0; i < g->unbounded_count; i++)
         consider_entry(ws, &g->unbounded[i], tmin, tmax);
 }
@@ -876,7 +901,7 @@ int scene_intersect_near(const scene *s, const ray *r, int near_rank, hit *out, 
     search_unbounded(g, &ws, 0.0, &tmax);
     /* consider_entry's test of the sphere up to `limit` finds t exactly
      * when t < limit: its nearest root after 0, already found */
-    limit = ws.found ? fp_next_up(tmax) : tmax;
+    limit = search_limit(&ws, tmax);
     if (t < limit) {
         hit h = hit_make(e->object, t, 0);
         consider_hit(&ws, e, &h, &tmax);
@@ -915,6 +940,14 @@ static int filter_through_object(transmission_search *ts, const object *o)
     return 0;
 }
 
+/* The light is stopped: black, and 1. */
+static inline int blacken(transmission_search *ts)
+{
+    ts->through = rgb_make(0.0, 0.0, 0.0);
+    ts->black = 1;
+    return 1;
+}
+
 /* Any hit of an opaque object makes black: filter_through_object's answer
  * without looking for the nearest. */
 static inline int blocks(transmission_search *ts, const world_entry *e)
@@ -927,9 +960,7 @@ static inline int blocks(transmission_search *ts, const world_entry *e)
     } else if (!object_occludes(e->object, ts->r, ts->tmin, ts->tmax, &h, ts->ctx)) {
         return 0;
     }
-    ts->through = rgb_make(0.0, 0.0, 0.0);
-    ts->black = 1;
-    return 1;
+    return blacken(ts);
 }
 
 /* filter_through_object for a plain sphere, from its chord: the loop there
@@ -1093,11 +1124,8 @@ static inline int transmit_unbounded(const scene_geometry *g, transmission_searc
             const world_entry *e = &g->unbounded[i];
             double t;
             ts->ctx->tests[SHAPE_PLANE]++;
-            if (plane_ray_hit(e->vector, e->scalar, ts->r->origin, ts->r->direction, ts->tmin, ts->tmax, &t)) {
-                ts->through = rgb_make(0.0, 0.0, 0.0);
-                ts->black = 1;
-                return 1;
-            }
+            if (plane_ray_hit(e->vector, e->scalar, ts->r->origin, ts->r->direction, ts->tmin, ts->tmax, &t))
+                return blacken(ts);
         }
         return 0;
     }
