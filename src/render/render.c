@@ -182,11 +182,20 @@ static void pixel_done(const render_ctx *ctx, int y, int x)
 
 /* ---- level 0 ---- */
 
+/* A pixel's camera ray's id, the hash of its place: only soft lights read
+ * ids (their jittered samples), so without one it is not hashed. (The
+ * anti-aliasing grid's samples hash theirs always: skipping it there cost
+ * aa 4 million instructions more, through the inliner.) */
+static inline uint64_t centre_ray_id(const render_ctx *ctx, int x, int y)
+{
+    return ctx->ray_ids_used ? rng_hash4((uint64_t)x, (uint64_t)y, 0, 0) : 0;
+}
+
 static void render_row_centres(render_ctx *ctx, int y, unsigned char *out)
 {
     int x;
     for (x = 0; x < ctx->settings.width; x++) {
-        uint64_t id = rng_hash4((uint64_t)x, (uint64_t)y, 0, 0);
+        uint64_t id = centre_ray_id(ctx, x, y);
         store_pixel(ctx, out, x, trace_through(ctx, x + 0.5, y + 0.5, id));
         pixel_done(ctx, y, x);
     }
