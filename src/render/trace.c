@@ -241,18 +241,20 @@ static void trace_pending(render_ctx *ctx, const pending_ray *pr, rgb *pixel)
 rgb trace_camera_ray(render_ctx *ctx, const ray *r, uint64_t id)
 {
     rgb pixel = rgb_make(0.0, 0.0, 0.0);
-    pending_ray first;
+    pending_ray pr;
     int base = ctx->stack_count;
-    first.r = *r;
-    first.weight = rgb_make(1.0, 1.0, 1.0);
-    first.depth = 1;
-    first.near_rank = -1;
-    first.id = id;
+    pr.r = *r;
+    pr.weight = rgb_make(1.0, 1.0, 1.0);
+    pr.depth = 1;
+    pr.near_rank = -1;
+    pr.id = id;
     ctx->stats.camera_rays++;
-    push_ray(ctx, &first);
-    while (ctx->stack_count > base) {
-        pending_ray pr = ctx->stack[--ctx->stack_count];
+    /* the camera ray first, then the rays it spawns, last pushed first (the
+     * camera ray needs no trip through the stack) */
+    for (;;) {
         trace_pending(ctx, &pr, &pixel);
+        if (ctx->stack_count == base)
+            return pixel;
+        pr = ctx->stack[--ctx->stack_count];
     }
-    return pixel;
 }
