@@ -305,6 +305,12 @@ static void count_filters(scene_geometry *g)
     for (i = 0; i < g->unbounded_count; i++)
         filtering += g->unbounded[i].shadow == SHADOW_FILTERS;
     g->ordered_shadows = filtering >= 2;
+}
+
+/* Are the unbounded entries all plain planes, and all opaque ones? */
+static void classify_unbounded(scene_geometry *g)
+{
+    int i;
     g->unbounded_plain_planes = g->unbounded_blocking_planes = 1;
     for (i = 0; i < g->unbounded_count; i++) {
         g->unbounded_plain_planes &= g->unbounded[i].test == ENTRY_PLANE;
@@ -528,6 +534,7 @@ static int build_world(scene *s, scene_geometry *g, const world_options *options
             bvh_free(&tree);
         }
         count_filters(g);
+        classify_unbounded(g);
         if (status == 0 && options->use_hierarchy)
             status = build_buffers(s, g, boxes);
         if (status == 0 && options->use_hierarchy)
@@ -657,9 +664,13 @@ static inline void search_unbounded(const scene_geometry *g, world_search *ws, d
 {
     int i;
     if (g->unbounded_plain_planes) {
-        /* consider_entry of each plane, without its dispatch (its bound
-         * too: as the unbounded entries come first, in file order, a tie
-         * among them goes to the first with or without the ulp) */
+        /* consider_entry of each plane, without its dispatch: plane_ray_hit
+         * itself, as entry_hits_plain would call it (through
+         * entry_hits_plain, or a helper of the plane's half of it, the
+         * sphere grid measured 10 to 24 million instructions more: the
+         * inliner). Its bound is kept, though the ulp cannot matter here:
+         * the unbounded entries come first, in file order, so the first of
+         * two equal hits wins either way. */
         for (i = 0; i < g->unbounded_count; i++) {
             const world_entry *e = &g->unbounded[i];
             double t;
@@ -1119,7 +1130,8 @@ static inline int transmit_unbounded(const scene_geometry *g, transmission_searc
 {
     int i;
     if (g->unbounded_blocking_planes) {
-        /* blocks() of each plane, without filter_through_entry's dispatch */
+        /* blocks() of each plane, without filter_through_entry's dispatch
+         * (plane_ray_hit directly, as in search_unbounded) */
         for (i = 0; i < g->unbounded_count; i++) {
             const world_entry *e = &g->unbounded[i];
             double t;
